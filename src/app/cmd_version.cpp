@@ -1,0 +1,40 @@
+// `ttlsim --version`: version, git revision, compiler and library versions (provenance).
+#include <H5public.h>
+#include <fftw3.h>
+#include <mpi.h>
+#include <spdlog/version.h>
+#include <sundials/sundials_config.h>
+
+#include <Eigen/Core>
+#include <iostream>
+#include <string>
+
+#include "app/commands.hpp"
+
+namespace ttlsim::app {
+
+namespace {
+std::string version_text() {
+  unsigned maj = 0, min = 0, rel = 0;
+  H5get_libversion(&maj, &min, &rel);
+  char mpi_version[MPI_MAX_LIBRARY_VERSION_STRING];
+  int len = 0;
+  MPI_Get_library_version(mpi_version, &len);
+  std::string mpi(mpi_version, static_cast<std::size_t>(len));
+  mpi = mpi.substr(0, mpi.find(','));
+  std::string s;
+  s += "ttlsim " TTLSIM_VERSION " (git " TTLSIM_GIT_REV ", " TTLSIM_BUILD_TYPE ")\n";
+  s += "compiler: " TTLSIM_COMPILER "\n";
+  s += "eigen " + std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
+       std::to_string(EIGEN_MINOR_VERSION) + ", hdf5 " + std::to_string(maj) + "." + std::to_string(min) +
+       "." + std::to_string(rel) + ", sundials " SUNDIALS_VERSION ", " + fftw_version + ", spdlog " +
+       std::to_string(SPDLOG_VER_MAJOR) + "." + std::to_string(SPDLOG_VER_MINOR) + "." +
+       std::to_string(SPDLOG_VER_PATCH) + ", " + mpi + "\n";
+  s += "rng: Random123 Philox4x64-10, Box-Muller (keyed by campaign seed, task key, stream name)";
+  return s;
+}
+}  // namespace
+
+void register_version(CLI::App& app) { app.set_version_flag("--version", version_text); }
+
+}  // namespace ttlsim::app

@@ -1,0 +1,9 @@
+#pragma once
+// Subcommand registration: each cmd_*.cpp adds one subcommand to the ttlsim CLI.
+#include <CLI/CLI.hpp>
+
+namespace ttlsim::app {
+
+void register_version(CLI::App& app);
+
+}  // namespace ttlsim::app

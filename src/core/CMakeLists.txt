@@ -1,0 +1,1 @@
+ttlsim_module(NAME core SOURCES indexing.cpp DEPS Eigen3::Eigen)
