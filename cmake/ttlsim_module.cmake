@@ -26,3 +26,17 @@ function(ttlsim_test)
   set_tests_properties(${ARG_NAME} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
     ENVIRONMENT "TTLSIM_SHARED_DIR=${TTLSIM_SHARED_DIR};TTLSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()
+
+# ttlsim_glob_tests(MODULE <m> DEPS <targets...> [LABELS ...] [TIMEOUT s])
+#   Every tests/<m>/test_<stem>.cpp becomes its own ctest entry <m>_<stem> (used in folders that
+#   several people add to, so nobody has to edit a shared list).
+function(ttlsim_glob_tests)
+  cmake_parse_arguments(ARG "" "MODULE;TIMEOUT" "DEPS;LABELS" ${ARGN})
+  file(GLOB files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+  foreach(f IN LISTS files)
+    get_filename_component(stem ${f} NAME_WE)
+    string(REGEX REPLACE "^test_" "" stem ${stem})
+    ttlsim_test(NAME ${ARG_MODULE}_${stem} SOURCES ${f} DEPS ${ARG_DEPS} LABELS ${ARG_LABELS}
+                TIMEOUT ${ARG_TIMEOUT})
+  endforeach()
+endfunction()

@@ -1,1 +1,1 @@
-ttlsim_test(NAME core_indexing SOURCES test_indexing.cpp DEPS ttlsim::core)
+ttlsim_glob_tests(MODULE core DEPS ttlsim::core)

@@ -1,0 +1,2 @@
+file(GLOB DSP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+ttlsim_module(NAME dsp SOURCES ${DSP_SOURCES} DEPS ttlsim::core PkgConfig::FFTW3)
