@@ -1,0 +1,88 @@
+#pragma once
+// Centred Lagrange fractional-delay interpolation (PHYSICS_NOTES "TDI (PyTDI conventions)":
+// odd order, 31 for data, 5 for the delays themselves).
+//
+// An interpolator of odd order N uses the N+1 samples i0 − (N−1)/2 … i0 + (N+1)/2 around the target
+// position p = i0 + μ (μ ∈ [0, 1)): the stencil is centred on the interval [i0, i0 + 1] that holds
+// the target, and it reproduces every polynomial of degree ≤ N exactly.
+//
+// Shifts are in seconds, y[k] = x(t_k + s_k): a negative shift is a delay (D x(t) = x(t − τ) is
+// the shift s = −τ). Samples whose stencil would leave the data are invalid: the result carries
+// the half-open index range [first, last) of valid samples, and every sample outside it is 0 (no
+// NaN is ever produced). For shift rates |ds/dt| < 1 the valid samples are contiguous.
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace ttlsim::dsp {
+
+inline constexpr int lagrange_order_data = 31;  // order for data (as in the public LISA tools)
+inline constexpr int lagrange_order_delay = 5;  // order for interpolating the delays themselves
+
+// Half-open range [first, last) of valid sample indices (empty when first ≥ last).
+struct ValidRange {
+  std::size_t first = 0;
+  std::size_t last = 0;
+  std::size_t size() const { return last > first ? last - first : 0; }
+  bool empty() const { return size() == 0; }
+  bool contains(std::size_t k) const { return k >= first && k < last; }
+};
+// Samples valid in both ranges.
+ValidRange intersect(ValidRange a, ValidRange b);
+
+// Throws std::invalid_argument unless order is odd and ≥ 1.
+void check_lagrange_order(int order);
+
+// The order+1 weights of the centred interpolator at fractional offset mu ∈ [0, 1), for the
+// samples i0 − (order−1)/2 … i0 + (order+1)/2 (w[j] multiplies sample i0 − (order−1)/2 + j).
+void lagrange_weights(int order, double mu, std::span<double> w);
+std::vector<double> lagrange_weights(int order, double mu);
+
+// A (time-varying) shift of a series of n samples prepared once: the stencil start and the
+// fractional offset of every sample. Applying it to several series of the same length reuses it.
+class FractionalShift {
+ public:
+  // shift_seconds[k] = s_k (one per sample, size n).
+  FractionalShift(std::size_t n, double fs, std::span<const double> shift_seconds, int order);
+  // The same constant shift s for every sample.
+  FractionalShift(std::size_t n, double fs, double shift_seconds, int order);
+
+  std::size_t size() const { return n_; }
+  int order() const { return order_; }
+  ValidRange valid() const { return valid_; }
+  // Index of the first stencil sample of output sample k (meaningful for k in valid()).
+  std::int64_t start(std::size_t k) const {
+    return start_[constant_ ? 0 : k] + (constant_ ? std::int64_t(k) : 0);
+  }
+  double mu(std::size_t k) const { return mu_[constant_ ? 0 : k]; }
+  bool constant() const { return constant_; }
+
+  // Weights of output samples k0 … k1−1, row-major with order+1 weights per sample
+  // (w.size() ≥ (k1 − k0)·(order + 1)).
+  void weights(std::size_t k0, std::size_t k1, std::span<double> w) const;
+
+  // y[k] = x(t_k + s_k) on valid(), 0 elsewhere. x.size() must equal size().
+  std::vector<double> apply(std::span<const double> x) const;
+
+ private:
+  std::size_t n_;
+  int order_;
+  bool constant_;
+  std::vector<std::int64_t> start_;  // stencil start i0 − (order−1)/2 (for a constant shift: of k = 0)
+  std::vector<double> mu_;
+  ValidRange valid_;
+};
+
+struct Shifted {
+  std::vector<double> y;  // x(t_k + s_k) on valid, 0 elsewhere
+  ValidRange valid;
+};
+
+// y[k] = x(t_k + shift_seconds[k]) for x sampled at fs (shift_seconds.size() == x.size()).
+Shifted shift(std::span<const double> x, double fs, std::span<const double> shift_seconds,
+              int order = lagrange_order_data);
+// y[k] = x(t_k + shift_seconds) (constant shift).
+Shifted shift(std::span<const double> x, double fs, double shift_seconds, int order = lagrange_order_data);
+
+}  // namespace ttlsim::dsp
