@@ -30,9 +30,18 @@ std::vector<double> DecimatingFir::push(std::span<const double> block) {
   for (; n < end; n += f) {
     // work[i] holds x[consumed_ - h + i]; the window x[n - L + 1 .. n] starts at i = n - consumed_.
     const double* x = work.data() + (n - consumed_);
-    double acc = 0.0;
-    for (std::size_t m = 0; m < l; ++m) acc += reversed_[m] * x[m];
-    out.push_back(acc);
+    // Four interleaved partial sums (m mod 4), combined in a fixed order: the same arithmetic
+    // for every output whatever the block split, and no serial dependency on one accumulator.
+    double acc[4] = {0.0, 0.0, 0.0, 0.0};
+    std::size_t m = 0;
+    for (; m + 4 <= l; m += 4) {
+      acc[0] += reversed_[m] * x[m];
+      acc[1] += reversed_[m + 1] * x[m + 1];
+      acc[2] += reversed_[m + 2] * x[m + 2];
+      acc[3] += reversed_[m + 3] * x[m + 3];
+    }
+    for (; m < l; ++m) acc[m % 4] += reversed_[m] * x[m];
+    out.push_back((acc[0] + acc[1]) + (acc[2] + acc[3]));
   }
   std::copy(work.end() - static_cast<std::ptrdiff_t>(h), work.end(), history_.begin());
   consumed_ = end;
