@@ -1,0 +1,33 @@
+#pragma once
+// The reference integrator: SUNDIALS ARKODE ERKStep with the Fehlberg 6(4)5 table
+// (ARKODE_FEHLBERG_6_4_5, propagating the 5th-order solution) at a fixed step (paper App. A: RKF45).
+//
+// Held-input pitfall (PHYSICS_NOTES): ERKStep starts each step from the derivative it stored at the
+// end of the previous one, i.e. computed with the previous step's inputs. step() therefore calls
+// ERKStepReset before every step, so the first stage is evaluated with the inputs of this step.
+#include <memory>
+
+#include "dynamics/spacecraft_dynamics.hpp"
+
+namespace ttlsim::dynamics {
+
+class ArkodeStepper {
+ public:
+  ArkodeStepper(const SpacecraftDynamics& model, double h);
+  ~ArkodeStepper();
+  ArkodeStepper(const ArkodeStepper&) = delete;
+  ArkodeStepper& operator=(const ArkodeStepper&) = delete;
+
+  // Advances x from t to t + h with the inputs `in` held; throws NumericalError on failure.
+  void step(const StepInputs& in, double t, PlantState& x);
+  // Number of right-hand-side evaluations so far (6 per step with the reset).
+  long rhs_evaluations() const;
+  double step_size() const { return h_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  double h_;
+};
+
+}  // namespace ttlsim::dynamics

@@ -1,0 +1,96 @@
+#include "dynamics/spacecraft_dynamics.hpp"
+
+#include <Eigen/LU>
+
+namespace ttlsim::dynamics {
+
+SpacecraftDynamics::SpacecraftDynamics(const PlantParameters& p, DynamicsOptions options)
+    : p_(p),
+      options_(options),
+      inv_i_sc_(p.spacecraft.inertia.inverse()),
+      inv_i_mo_(p.mosa.inertia.inverse()),
+      r_h_{housing_position(0, p.mosa.housing_radius, p.mosa.housing_z),
+           housing_position(1, p.mosa.housing_radius, p.mosa.housing_z)} {}
+
+StepInputs SpacecraftDynamics::step_inputs(double t0, const ActuationInput& act, const OrbitInput& orbit) {
+  StepInputs in;
+  in.t0 = t0;
+  in.omega_O = orbit.T_OJ * orbit.omega_OJ;
+  in.omega_dot_O = orbit.T_OJ * orbit.omega_dot_OJ;
+  for (std::size_t i = 0; i < n_mosa_per_sc; ++i)
+    in.half_breathing[i] = half_breathing_angle(i, orbit.breathing_angle);
+  in.act = act;
+  return in;
+}
+
+PlantState SpacecraftDynamics::derivative(const StepInputs& in, double t, const PlantState& x) const {
+  PlantState dx;
+  const Mat3& i_sc = p_.spacecraft.inertia;
+  const Mat3& i_mo = p_.mosa.inertia;
+
+  // Spacecraft attitude, Eq. (eom-sc-attitude). Ω = T_BO T_OJ ω_O/J^J is the orbital-frame rate in B.
+  const Vec3 alpha = sc_alpha(x);
+  const Vec3 w = sc_omega(x);
+  const Mat3 t_bo = T_BO(alpha);
+  const Vec3 omega_o = in.omega_O + (t - in.t0) * in.omega_dot_O;
+  const Vec3 big_omega = t_bo * omega_o;
+  const Vec3 big_omega_dot_in = t_bo * in.omega_dot_O;  // T_BO T_OJ ω̇_O/J^J
+  const Vec3 i_w = i_sc * w;
+  const Vec3 i_big_omega = i_sc * big_omega;
+
+  // Reaction of the electrostatic forces on the spacecraft (the TM force in B, with opposite sign).
+  std::array<Mat3, n_mosa_per_sc> t_hb;
+  std::array<Vec3, n_mosa_per_sc> f_tm_b;
+  Vec3 f_sc = in.act.thrust_force;
+  for (std::size_t i = 0; i < n_mosa_per_sc; ++i) {
+    t_hb[i] = T_HB(mosa_alpha(x, i), in.half_breathing[i]);
+    f_tm_b[i] = t_hb[i].transpose() * in.act.tm_force[i];
+    f_sc -= f_tm_b[i];
+  }
+
+  const Vec3 lhs_terms = i_sc * big_omega.cross(w)  // I [Ω] × ω
+                         + w.cross(i_w)             // ω × [I ω]
+                         - i_big_omega.cross(w)     // − [I Ω] × ω
+                         + big_omega.cross(i_w);    // [Ω] × I ω
+  const Vec3 rhs_terms = in.act.thrust_torque - i_sc * big_omega_dot_in - big_omega.cross(i_big_omega);
+  const Vec3 w_dot = inv_i_sc_ * (rhs_terms - lhs_terms);
+  sc_alpha(dx) = cardan_rates(alpha, w);
+  sc_omega(dx) = w_dot;
+
+  // Translation of B relative to the origin of O (the ideal, free-falling orbit), in O: the rotating-
+  // frame terms of O (Coriolis, centrifugal, Euler) with O's rate ω_O/J^O.
+  const Vec3 r = sc_position(x);
+  const Vec3 v = sc_velocity(x);
+  sc_position(dx) = v;
+  sc_velocity(dx) = t_bo.transpose() * f_sc / p_.spacecraft.mass - 2.0 * omega_o.cross(v) -
+                    omega_o.cross(omega_o.cross(r)) - in.omega_dot_O.cross(r);
+
+  // MOSAs, Eq. (eom-mosa-attitude): the B rate and the orbital rate, both rotated into H_i.
+  for (std::size_t i = 0; i < n_mosa_per_sc; ++i) {
+    const Vec3 wm = mosa_omega(x, i);
+    const Vec3 i_wm = i_mo * wm;
+    const Vec3 gyro = wm.cross(i_wm) + (t_hb[i] * w).cross(i_wm) + (t_hb[i] * big_omega).cross(i_wm);
+    mosa_alpha(dx, i) = cardan_rates(mosa_alpha(x, i), wm);
+    mosa_omega(dx, i) = inv_i_mo_ * (in.act.mosa_torque[i] - gyro);
+  }
+
+  // Test masses relative to their housings, in B (rotating frame with the total rate ω_B/J = ω + Ω):
+  //   ẍ = F_tm/m_tm − F_sc/m_B − ω̇_B/J × (r_H + x) − ω_B/J × (ω_B/J × (r_H + x)) − 2 ω_B/J × ẋ − K x
+  // with d/dt(Ω in B) = −ω × Ω + T_BO ω̇_O/J^O.
+  const Vec3 w_tot = w + big_omega;
+  const Vec3 w_tot_dot = w_dot - w.cross(big_omega) + big_omega_dot_in;
+  const Vec3 a_sc = f_sc / p_.spacecraft.mass;
+  for (std::size_t i = 0; i < n_mosa_per_sc; ++i) {
+    const Vec3 xi = tm_position(x, i);
+    const Vec3 vi = tm_velocity(x, i);
+    const Vec3 arm = r_h_[i] + xi;
+    Vec3 a = f_tm_b[i] / p_.test_mass.mass - p_.test_mass.stiffness * xi - w_tot.cross(w_tot.cross(arm)) -
+             2.0 * w_tot.cross(vi) - w_tot_dot.cross(xi);
+    if (options_.tm_coupling) a -= a_sc + w_tot_dot.cross(r_h_[i]);
+    tm_position(dx, i) = vi;
+    tm_velocity(dx, i) = a;
+  }
+  return dx;
+}
+
+}  // namespace ttlsim::dynamics
