@@ -1,0 +1,36 @@
+// The pipelines the campaign runner can drive. The physics pipeline (issue 6) registers here
+// when it exists; until then only the synthetic test double is available.
+#include <memory>
+
+#include "campaign/synthetic_pipeline.hpp"
+#include "campaign/task_pipeline.hpp"
+#include "core/error.hpp"
+
+namespace ttlsim::campaign {
+
+namespace {
+const std::vector<std::unique_ptr<TaskPipeline>>& registry() {
+  static const std::vector<std::unique_ptr<TaskPipeline>> pipelines = [] {
+    std::vector<std::unique_ptr<TaskPipeline>> v;
+    v.push_back(std::make_unique<SyntheticPipeline>());
+    return v;
+  }();
+  return pipelines;
+}
+}  // namespace
+
+const TaskPipeline& find_pipeline(std::string_view name) {
+  for (const auto& p : registry())
+    if (p->name() == name) return *p;
+  std::string known;
+  for (const auto& n : pipeline_names()) known += (known.empty() ? "" : ", ") + n;
+  throw InputError("unknown pipeline '" + std::string(name) + "' (available: " + known + ")");
+}
+
+std::vector<std::string> pipeline_names() {
+  std::vector<std::string> names;
+  for (const auto& p : registry()) names.push_back(p->name());
+  return names;
+}
+
+}  // namespace ttlsim::campaign

@@ -1,0 +1,305 @@
+#include "campaign/results_file.hpp"
+
+#include <hdf5.h>
+#include <mpi.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "campaign/provenance.hpp"
+#include "campaign/sha256.hpp"
+#include "core/error.hpp"
+#include "io/hdf5_file.hpp"
+
+namespace ttlsim::campaign {
+
+namespace {
+
+using io::Shape;
+
+// Fixed-length, null-padded string dataset (h5py reads bytes). Fixed length keeps it writable
+// through MPI-IO, which has no variable-length data in parallel HDF5 1.10.
+void write_strings(io::File& f, const std::string& path, const std::vector<std::string>& values) {
+  std::size_t width = 1;
+  for (const auto& v : values) width = std::max(width, v.size());
+  std::vector<char> buf(values.size() * width, '\0');
+  for (std::size_t i = 0; i < values.size(); ++i)
+    std::copy(values[i].begin(), values[i].end(), buf.begin() + static_cast<std::ptrdiff_t>(i * width));
+  f.create_group(path.substr(0, path.rfind('/')));
+  io::Handle type(H5Tcopy(H5T_C_S1));
+  H5Tset_size(type.get(), width);
+  H5Tset_strpad(type.get(), H5T_STR_NULLPAD);
+  H5Tset_cset(type.get(), H5T_CSET_UTF8);
+  const hsize_t dims[1] = {values.size()};
+  io::Handle space(H5Screate_simple(1, dims, nullptr));
+  io::Handle ds(
+      H5Dcreate2(f.id(), path.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  if (!ds.valid()) throw Error(f.path() + ": cannot create dataset " + path);
+  if (!values.empty() && H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) < 0)
+    throw Error(f.path() + ": cannot write dataset " + path);
+  ds.reset();
+  f.set_units(path, "text");
+}
+
+struct Stats {
+  double mean = pipeline::not_available, std = pipeline::not_available;
+};
+
+// Two-pass mean and sample standard deviation (n − 1), in the given order.
+Stats stats(const std::vector<double>& x) {
+  Stats s;
+  if (x.empty()) return s;
+  double sum = 0;
+  for (double v : x) sum += v;
+  s.mean = sum / static_cast<double>(x.size());
+  if (x.size() < 2) return s;
+  double ss = 0;
+  for (double v : x) ss += (v - s.mean) * (v - s.mean);
+  s.std = std::sqrt(ss / static_cast<double>(x.size() - 1));
+  return s;
+}
+
+}  // namespace
+
+Progress progress_of(const Plan& plan, const JournalContent& journal) {
+  Progress p;
+  for (const auto& t : plan.tasks) {
+    auto it = journal.tasks.find(t.task_key.hex());
+    if (it == journal.tasks.end())
+      ++p.pending;
+    else if (it->second.status == TaskStatus::done)
+      ++p.done;
+    else
+      ++p.failed;
+  }
+  return p;
+}
+
+void write_results_file(const std::string& path, const CampaignSpec& spec, const Plan& plan,
+                        const JournalContent& journal, const RunInfo& info) {
+  const std::string tmp = path + ".tmp";
+  int mpi_on = 0;
+  MPI_Initialized(&mpi_on);
+  MPI_Comm self = MPI_COMM_SELF;
+  {
+    io::File f = io::File::create(tmp, io::Mode::truncate, mpi_on ? &self : nullptr);
+    const std::size_t nt = plan.tasks.size(), ns = plan.scenarios.size();
+
+    std::vector<const TaskRecord*> rec(nt, nullptr);
+    for (std::size_t i = 0; i < nt; ++i) {
+      auto it = journal.tasks.find(plan.tasks[i].task_key.hex());
+      if (it != journal.tasks.end()) rec[i] = &it->second;
+    }
+    auto col_int = [&](auto get) {
+      std::vector<std::int64_t> v(nt);
+      for (std::size_t i = 0; i < nt; ++i) v[i] = get(i);
+      return v;
+    };
+    auto col = [&](auto get) {
+      std::vector<double> v(nt);
+      for (std::size_t i = 0; i < nt; ++i)
+        v[i] = rec[i] && rec[i]->status == TaskStatus::done ? get(*rec[i]) : pipeline::not_available;
+      return v;
+    };
+    auto table = [&](std::size_t width, auto get) {
+      std::vector<double> v(nt * width, pipeline::not_available);
+      for (std::size_t i = 0; i < nt; ++i)
+        if (rec[i] && rec[i]->status == TaskStatus::done)
+          for (std::size_t j = 0; j < width; ++j) v[i * width + j] = get(*rec[i], j);
+      return v;
+    };
+
+    f.create_group("tasks");
+    f.write_int64("tasks/task_id", col_int([&](std::size_t i) { return static_cast<std::int64_t>(i); }), "1");
+    f.write_int64("tasks/scenario",
+                  col_int([&](std::size_t i) { return static_cast<std::int64_t>(plan.tasks[i].scenario); }),
+                  "1");
+    f.write_int64("tasks/seed_index",
+                  col_int([&](std::size_t i) { return static_cast<std::int64_t>(plan.tasks[i].seed_index); }),
+                  "1");
+    f.write_int64(
+        "tasks/status",
+        col_int([&](std::size_t i) { return rec[i] ? static_cast<std::int64_t>(rec[i]->status) : 0; }), "1");
+    f.set_attr("tasks/status", "meaning", "0 pending, 1 done, 2 failed");
+    f.write_int64("tasks/attempts", col_int([&](std::size_t i) {
+                    auto it = journal.dispatches.find(plan.tasks[i].task_key.hex());
+                    const int dispatched = it == journal.dispatches.end() ? 0 : it->second;
+                    // Retries inside a run are counted by the record, dispatches by the journal.
+                    return static_cast<std::int64_t>(rec[i] ? dispatched - 1 + rec[i]->attempts : dispatched);
+                  }),
+                  "1");
+    f.write_int64("tasks/run", col_int([&](std::size_t i) { return rec[i] ? rec[i]->run : 0; }), "1");
+    f.write_int64("tasks/worker", col_int([&](std::size_t i) { return rec[i] ? rec[i]->worker : -1; }), "1");
+    std::vector<std::string> keys(nt), noise(nt), errors(nt), hosts(nt);
+    for (std::size_t i = 0; i < nt; ++i) {
+      keys[i] = plan.tasks[i].task_key.hex();
+      noise[i] = plan.tasks[i].noise_key.hex();
+      if (rec[i]) {
+        errors[i] = rec[i]->error;
+        hosts[i] = rec[i]->host;
+      }
+    }
+    write_strings(f, "tasks/task_key", keys);
+    write_strings(f, "tasks/noise_key", noise);
+    write_strings(f, "tasks/error", errors);
+    write_strings(f, "tasks/host", hosts);
+    auto any = [&](auto get) {
+      std::vector<double> v(nt, pipeline::not_available);
+      for (std::size_t i = 0; i < nt; ++i)
+        if (rec[i]) v[i] = get(*rec[i]);
+      return v;
+    };
+    f.write("tasks/time_simulate", any([](const TaskRecord& r) { return r.time_simulate; }), "s");
+    f.write("tasks/time_analyse", any([](const TaskRecord& r) { return r.time_analyse; }), "s");
+
+    f.write("tasks/c_true",
+            table(24, [](const TaskRecord& r, std::size_t j) { return r.result.c_true[j]; }).data(),
+            Shape{nt, 24}, "m/rad");
+    f.write("tasks/bias_k",
+            table(8, [](const TaskRecord& r, std::size_t j) { return r.result.bias_k[j]; }).data(),
+            Shape{nt, 8}, "m/rad");
+    f.write("tasks/dws_correlation",
+            table(144, [](const TaskRecord& r, std::size_t j) { return r.result.dws_correlation[j]; }).data(),
+            Shape{nt, 12, 12}, "1");
+    f.write("tasks/sigma_inst", col([](const TaskRecord& r) { return r.result.sigma_inst; }), "Hz");
+    f.write("tasks/subtraction_rms", col([](const TaskRecord& r) { return r.result.subtraction_rms; }), "Hz");
+    f.write("tasks/subtraction_max", col([](const TaskRecord& r) { return r.result.subtraction_max; }), "Hz");
+
+    // Per estimator: rows of tasks whose scenario does not evaluate it stay NaN.
+    for (const auto& name : plan.estimators) {
+      auto find = [&](const TaskRecord& r) -> const pipeline::EstimatorResult* {
+        for (const auto& e : r.result.estimators)
+          if (e.name == name) return &e;
+        return nullptr;
+      };
+      auto ecol = [&](auto get) {
+        return col([&](const TaskRecord& r) {
+          const auto* e = find(r);
+          return e ? get(*e) : pipeline::not_available;
+        });
+      };
+      auto etab = [&](auto get) {
+        return table(24, [&](const TaskRecord& r, std::size_t j) {
+          const auto* e = find(r);
+          return e ? get(*e, j) : pipeline::not_available;
+        });
+      };
+      const std::string g = "tasks/estimators/" + name + "/";
+      f.create_group(g.substr(0, g.size() - 1));
+      f.write(g + "c_hat", etab([](const auto& e, std::size_t j) { return e.c_hat[j]; }).data(),
+              Shape{nt, 24}, "m/rad");
+      f.write(g + "sigma", etab([](const auto& e, std::size_t j) { return e.sigma[j]; }).data(),
+              Shape{nt, 24}, "m/rad");
+      f.write(g + "rms", ecol([](const auto& e) { return e.rms; }), "m/rad");
+      f.write(g + "rms_eta", ecol([](const auto& e) { return e.rms_eta; }), "m/rad");
+      f.write(g + "rms_phi", ecol([](const auto& e) { return e.rms_phi; }), "m/rad");
+      f.write(g + "rms_rel", ecol([](const auto& e) { return e.rms_rel; }), "1");
+      f.write(g + "lambda", ecol([](const auto& e) { return e.lambda; }), "Hz^2 rad^2/m^2");
+      f.write(g + "condition_number", ecol([](const auto& e) { return e.condition_number; }), "1");
+    }
+
+    // Per scenario, over its done seeds in seed order.
+    f.create_group("scenarios");
+    std::vector<std::string> canon(ns);
+    std::vector<std::int64_t> sim(ns), n_done(ns, 0), n_failed(ns, 0);
+    for (std::size_t s = 0; s < ns; ++s) {
+      canon[s] = plan.scenarios[s].canonical;
+      sim[s] = static_cast<std::int64_t>(plan.scenarios[s].simulation_index);
+    }
+    for (std::size_t i = 0; i < nt; ++i)
+      if (rec[i]) ++(rec[i]->status == TaskStatus::done ? n_done : n_failed)[plan.tasks[i].scenario];
+    write_strings(f, "scenarios/canonical", canon);
+    f.write_int64("scenarios/simulation", sim, "1");
+    f.write_int64("scenarios/n_done", n_done, "1");
+    f.write_int64("scenarios/n_failed", n_failed, "1");
+    for (const auto& name : plan.estimators) {
+      const std::string g = "scenarios/estimators/" + name + "/";
+      f.create_group(g.substr(0, g.size() - 1));
+      std::vector<double> agg[8];
+      std::vector<double> corr(ns * 24 * 24, pipeline::not_available);
+      for (std::size_t s = 0; s < ns; ++s) {
+        std::vector<double> q[4];
+        std::vector<std::array<double, 24>> err;
+        for (std::uint64_t seed = 0; seed < plan.n_seeds; ++seed) {
+          const std::size_t i = s * plan.n_seeds + seed;
+          if (!rec[i] || rec[i]->status != TaskStatus::done) continue;
+          for (const auto& e : rec[i]->result.estimators) {
+            if (e.name != name) continue;
+            q[0].push_back(e.rms);
+            q[1].push_back(e.rms_eta);
+            q[2].push_back(e.rms_phi);
+            if (std::isfinite(e.rms_rel)) q[3].push_back(e.rms_rel);
+            std::array<double, 24> d;
+            for (std::size_t j = 0; j < 24; ++j) d[j] = e.c_hat[j] - rec[i]->result.c_true[j];
+            err.push_back(d);
+          }
+        }
+        for (int k = 0; k < 4; ++k) {
+          const Stats st = stats(q[k]);
+          agg[2 * k].push_back(st.mean);
+          agg[2 * k + 1].push_back(st.std);
+        }
+        if (err.size() >= 2) {
+          std::array<double, 24> mean{};
+          for (const auto& d : err)
+            for (std::size_t j = 0; j < 24; ++j) mean[j] += d[j] / static_cast<double>(err.size());
+          std::array<double, 24 * 24> cov{};
+          for (const auto& d : err)
+            for (std::size_t a = 0; a < 24; ++a)
+              for (std::size_t b = 0; b < 24; ++b) cov[a * 24 + b] += (d[a] - mean[a]) * (d[b] - mean[b]);
+          for (std::size_t a = 0; a < 24; ++a)
+            for (std::size_t b = 0; b < 24; ++b) {
+              const double den = std::sqrt(cov[a * 24 + a] * cov[b * 24 + b]);
+              corr[s * 576 + a * 24 + b] = den > 0 ? cov[a * 24 + b] / den : pipeline::not_available;
+            }
+        }
+      }
+      const char* names[4] = {"rms", "rms_eta", "rms_phi", "rms_rel"};
+      for (int k = 0; k < 4; ++k) {
+        const std::string u = k == 3 ? "1" : "m/rad";
+        f.write(g + names[k] + "_mean", agg[2 * k], u);
+        f.write(g + names[k] + "_std", agg[2 * k + 1], u);
+      }
+      f.write(g + "error_correlation", corr.data(), Shape{ns, 24, 24}, "1");
+    }
+    f.create_group("simulations");
+    write_strings(f, "simulations/canonical", plan.simulations);
+
+    const Progress p = progress_of(plan, journal);
+    std::string est;
+    for (const auto& e : plan.estimators) est += (est.empty() ? "" : ",") + e;
+    f.set_attr("/", "schema", "ttlsim-campaign-results");
+    f.set_attr("/", "schema_version", std::int64_t{1});
+    f.set_attr("/", "campaign_name", spec.name);
+    f.set_attr("/", "spec_text", spec.text);
+    f.set_attr("/", "spec_sha256", sha256(spec.text).hex());
+    f.set_attr("/", "campaign_seed", static_cast<std::int64_t>(spec.seed));
+    f.set_attr("/", "n_seeds", static_cast<std::int64_t>(spec.n_seeds));
+    f.set_attr("/", "n_tasks", static_cast<std::int64_t>(nt));
+    f.set_attr("/", "n_scenarios", static_cast<std::int64_t>(ns));
+    f.set_attr("/", "n_simulations", static_cast<std::int64_t>(plan.simulations.size()));
+    f.set_attr("/", "estimators", est);
+    f.set_attr("/", "pipeline", plan.pipeline);
+    f.set_attr("/", "result_version", plan.result_version);
+    f.set_attr("/", "code_version", code_version());
+    f.set_attr("/", "compiler", compiler_id());
+    f.set_attr("/", "build_flags", build_flags());
+    f.set_attr("/", "library_versions", library_versions());
+    f.set_attr("/", "rng_scheme", rng_scheme());
+    f.set_attr("/", "started_utc", info.started_utc);
+    f.set_attr("/", "finished_utc", info.finished_utc);
+    f.set_attr("/", "complete", std::int64_t{p.pending == 0 ? 1 : 0});
+    f.set_attr("/", "n_done", static_cast<std::int64_t>(p.done));
+    f.set_attr("/", "n_failed", static_cast<std::int64_t>(p.failed));
+    f.set_attr("/", "n_pending", static_cast<std::int64_t>(p.pending));
+    f.set_attr("/", "runs", std::int64_t{info.runs});
+    f.set_attr("/", "history", info.history);
+    f.close();
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw Error(path + ": cannot move the new results file into place: " + ec.message());
+}
+
+}  // namespace ttlsim::campaign

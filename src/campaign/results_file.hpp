@@ -1,0 +1,32 @@
+#pragma once
+// The results file (results-schema/README.md, schema v1): rendered from the journal at the end of
+// every run (complete, drained or failed), written to <results>.tmp and renamed over the results
+// file, so the file on disk is always a complete, valid one. Rows follow the plan's task order and
+// aggregates are computed in task order: the file never depends on completion order.
+#include <map>
+#include <string>
+
+#include "campaign/campaign_spec.hpp"
+#include "campaign/journal.hpp"
+#include "campaign/plan.hpp"
+
+namespace ttlsim::campaign {
+
+struct RunInfo {
+  std::string started_utc, finished_utc;
+  std::string history;  // one line per invocation
+  int runs = 1;
+};
+
+// Write the results file through HDF5's MPI-IO driver on MPI_COMM_SELF when MPI is initialised
+// (rank 0 holds every small per-task row), through the default driver otherwise.
+void write_results_file(const std::string& path, const CampaignSpec& spec, const Plan& plan,
+                        const JournalContent& journal, const RunInfo& info);
+
+// Counts of a plan against journal records.
+struct Progress {
+  std::size_t done = 0, failed = 0, pending = 0;
+};
+Progress progress_of(const Plan& plan, const JournalContent& journal);
+
+}  // namespace ttlsim::campaign

@@ -1,0 +1,35 @@
+#pragma once
+// TEST DOUBLE — not physics. A deterministic stand-in for the simulate/analyse pipeline so the
+// campaign runner (scheduling, keys, failure isolation, resume, results file) can be tested
+// before the physics exists. It draws a random regressor matrix A (n × 24) and a noise vector
+// from Philox streams keyed by the noise key, builds y = A·c + σ·e with c from the analysis
+// variant (equal level, or uniform in [−level, level] from a stream keyed by the variant key),
+// and fits c by least squares or Tikhonov. Its numbers mean nothing physically; its keys mirror
+// the one-task issue's names (duration, dws_noise, maneuver.*, ttl.*, estimators) plus test-only
+// keys under synthetic.* to sleep, throw or produce NaN on request.
+#include "campaign/task_pipeline.hpp"
+
+namespace ttlsim::campaign {
+
+class SyntheticPipeline final : public TaskPipeline {
+ public:
+  SyntheticPipeline();
+  std::string name() const override { return "synthetic"; }
+  // "synthetic-1"; the environment variable TTLSIM_SYNTHETIC_VERSION, when set, replaces it so
+  // tests can play a result-affecting code change.
+  std::string result_version() const override;
+  const std::vector<pipeline::KeySpec>& keys() const override { return keys_; }
+  std::unique_ptr<Simulation> simulate(const pipeline::SimSpec& spec,
+                                       const pipeline::Deadline& deadline) const override;
+  pipeline::TaskResult analyse(const Simulation& sim, const pipeline::AnalysisSpec& spec,
+                               const pipeline::Deadline& deadline) const override;
+  std::vector<std::string> estimators(const pipeline::Scenario& analysis) const override;
+  double simulate_seconds(const pipeline::Scenario& simulation) const override;
+  double analyse_seconds(const pipeline::Scenario& analysis) const override;
+  double peak_memory_bytes(const pipeline::Scenario& simulation) const override;
+
+ private:
+  std::vector<pipeline::KeySpec> keys_;
+};
+
+}  // namespace ttlsim::campaign

@@ -1,0 +1,41 @@
+// SHA-256 against FIPS 180-4 example vectors; canonical text is exact and order-independent.
+#include <gtest/gtest.h>
+
+#include "campaign/canonical.hpp"
+#include "campaign/sha256.hpp"
+
+using namespace ttlsim;
+
+TEST(Sha256, FipsVectors) {
+  EXPECT_EQ(campaign::sha256("").hex(), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(campaign::sha256("abc").hex(),
+            "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(campaign::sha256("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq").hex(),
+            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  // FIPS 180-2 long message: one million times "a".
+  EXPECT_EQ(campaign::sha256(std::string(1000000, 'a')).hex(),
+            "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+}
+
+TEST(Sha256, KeyWordsAreLittleEndianBytes) {
+  const auto k = campaign::sha256("abc");
+  EXPECT_EQ(k.word(0), 0xeacf018fbf1678baULL);
+}
+
+TEST(Canonical, NumbersRoundTripExactly) {
+  EXPECT_EQ(campaign::format_number(86400.0), "8.64e+04");
+  EXPECT_EQ(campaign::format_number(0.1), "1e-01");
+  EXPECT_EQ(campaign::format_number(0.1 + 0.2), "3.0000000000000004e-01");
+  EXPECT_EQ(campaign::format_number(-0.0), "-0e+00");
+  EXPECT_EQ(campaign::format_number(2e-10), "2e-10");
+}
+
+TEST(Canonical, SortedKeysAndQuotedStrings) {
+  pipeline::Scenario s;
+  s["ttl.mode"] = std::string("eq\"ual");
+  s["duration"] = 3600.0;
+  s["estimators"] = std::vector<std::string>{"ls", "tikhonov-fixed"};
+  s["flag"] = true;
+  EXPECT_EQ(campaign::canonical_text(s),
+            "duration=3.6e+03\nestimators=[\"ls\",\"tikhonov-fixed\"]\nflag=true\nttl.mode=\"eq\\\"ual\"\n");
+}
