@@ -73,6 +73,34 @@ void lagrange_weights(int order, double mu, std::span<double> w) {
   weights_with(c, order, mu, w.data());
 }
 
+void lagrange_weights_transposed(int order, std::span<const double> mu, std::span<double> w,
+                                 std::size_t stride) {
+  check_lagrange_order(order);
+  const auto m = static_cast<std::size_t>(order) + 1;
+  const std::size_t nq = mu.size();
+  if (stride < nq || w.size() < m * stride)
+    throw std::invalid_argument("lagrange_weights_transposed: output span too small");
+  const auto c = node_constants(order);
+  const double h = static_cast<double>((order - 1) / 2);
+  // Same operations as weights_with, one offset per lane: prefix products into w, then suffix.
+  for (std::size_t q = 0; q < nq; ++q) w[q] = 1.0;
+  for (std::size_t j = 0; j + 1 < m; ++j) {
+    const double node = static_cast<double>(j) - h;
+    const double* wj = w.data() + j * stride;
+    double* wn = w.data() + (j + 1) * stride;
+    for (std::size_t q = 0; q < nq; ++q) wn[q] = wj[q] * (mu[q] - node);
+  }
+  std::vector<double> suffix(nq, 1.0);
+  for (std::size_t j = m; j-- > 0;) {
+    const double node = static_cast<double>(j) - h;
+    double* wj = w.data() + j * stride;
+    for (std::size_t q = 0; q < nq; ++q) {
+      wj[q] *= suffix[q] * c[j];
+      suffix[q] *= mu[q] - node;
+    }
+  }
+}
+
 std::vector<double> lagrange_weights(int order, double mu) {
   std::vector<double> w(static_cast<std::size_t>(order < 1 ? 1 : order + 1));
   lagrange_weights(order, mu, w);

@@ -38,6 +38,10 @@ void check_lagrange_order(int order);
 // samples i0 − (order−1)/2 … i0 + (order+1)/2 (w[j] multiplies sample i0 − (order−1)/2 + j).
 void lagrange_weights(int order, double mu, std::span<double> w);
 std::vector<double> lagrange_weights(int order, double mu);
+// Weights of several offsets at once, transposed for vectorised use: w[j·stride + q] is weight j
+// of offset mu[q] (stride ≥ mu.size(), w.size() ≥ (order+1)·stride). Same values as above.
+void lagrange_weights_transposed(int order, std::span<const double> mu, std::span<double> w,
+                                 std::size_t stride);
 
 // A (time-varying) shift of a series of n samples prepared once: the stencil start and the
 // fractional offset of every sample. Applying it to several series of the same length reuses it.

@@ -1,0 +1,91 @@
+#pragma once
+// A TDI combination as plain data (PyTDI's model; DESIGN.md "Models to learn from"):
+//   out(t) = Σ_terms factor · Ḋ_chain input(t),
+// built symbolically (sums, scalings, delays of combinations), then prepared once for a set of
+// delays and evaluated cheaply on any number of input sets.
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "tdi/delays.hpp"
+
+namespace ttlsim::tdi {
+
+struct Term {
+  double factor = 1.0;
+  Chain chain;            // Ḋ_{chain[0]} Ḋ_{chain[1]} … (empty: no delay)
+  std::size_t input = 0;  // which input series (e.g. index(Mosa) for the six η)
+  bool operator==(const Term&) const = default;
+};
+
+struct Combination {
+  std::vector<Term> terms;
+  // Merge terms with the same chain and input, drop zero factors, sort (chain, input).
+  Combination& simplify();
+  // 1 + the largest input index (0 when empty).
+  std::size_t n_inputs() const;
+};
+
+// The single input `input`, undelayed.
+Combination input(std::size_t input, double factor = 1.0);
+Combination operator+(Combination a, const Combination& b);
+Combination operator-(Combination a, const Combination& b);
+Combination operator*(double f, Combination a);
+// Ḋ_c applied to a combination: c is prepended to every chain.
+Combination delayed(const Chain& c, Combination a);
+
+// One set of input series for evaluation. series[i] is input i; an empty span is an input that is
+// identically zero (its terms are skipped). All non-empty series have the delays' length; samples
+// outside `valid` are not trusted (they only limit the valid range of the outputs).
+struct InputSet {
+  std::vector<std::span<const double>> series;
+  dsp::ValidRange valid = all_samples;
+};
+
+struct Evaluated {
+  std::vector<std::vector<double>> out;  // one series per output combination, 0 outside valid
+  dsp::ValidRange valid;                 // samples unaffected by edges (the same for all outputs)
+};
+
+// Several output combinations prepared for one set of delays. Preparation computes, once per
+// distinct chain, the total shift, the Doppler factor and the data stencil positions of every
+// sample (24 bytes per sample and chain). Evaluation computes each chain's Lagrange weights block
+// by block once and applies them to every input set of the call: pass all input sets that share
+// the delays (full readout and regressors) in one evaluate() call.
+class PreparedCombination {
+ public:
+  PreparedCombination(std::vector<Combination> outputs, const Delays& d, const Options& opt = {});
+
+  std::size_t size() const { return n_; }
+  std::size_t n_outputs() const { return outputs_.size(); }
+  std::size_t n_inputs() const { return n_inputs_; }
+  std::size_t n_chains() const { return chains_.size(); }
+  const std::vector<Combination>& outputs() const { return outputs_; }
+
+  std::vector<Evaluated> evaluate(std::span<const InputSet> sets) const;
+  Evaluated evaluate(const InputSet& set) const;
+
+ private:
+  struct PreparedChain {
+    Chain chain;
+    std::optional<dsp::FractionalShift> stencil;  // data stencils for the total shift (none: identity)
+    std::vector<double> doppler;
+    dsp::ValidRange valid;  // delay interpolation and data stencil inside the series
+  };
+  struct Use {  // term `factor · Ḋ_chain input` of output `output`
+    std::size_t output;
+    std::size_t input;
+    double factor;
+  };
+  dsp::ValidRange term_valid(const PreparedChain& c, dsp::ValidRange input_valid) const;
+
+  std::size_t n_;
+  int order_;
+  std::vector<Combination> outputs_;
+  std::size_t n_inputs_ = 0;
+  std::vector<PreparedChain> chains_;
+  std::vector<std::vector<Use>> uses_;  // per chain
+};
+
+}  // namespace ttlsim::tdi

@@ -1,0 +1,113 @@
+#include "tdi/delays.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace ttlsim::tdi {
+
+std::size_t Delays::size() const {
+  if (!(fs > 0.0) || !std::isfinite(fs)) throw std::invalid_argument("Delays: fs must be a positive number");
+  const std::size_t n = tau[Mosa::m12].size();
+  for (Mosa m : all_mosas) {
+    for (const auto* series : {&tau[m], &tau_dot[m]}) {
+      if (series->size() != n)
+        throw std::invalid_argument("Delays: link " + std::string(name(m)) + " has " +
+                                    std::to_string(series->size()) + " samples, link 12 has " +
+                                    std::to_string(n));
+      for (double v : *series)
+        if (!std::isfinite(v))
+          throw std::invalid_argument("Delays: non-finite delay or delay rate on link " +
+                                      std::string(name(m)));
+    }
+  }
+  return n;
+}
+
+Chain chain(std::string_view indices) {
+  Chain c;
+  if (indices.empty()) return c;
+  auto sc = [&](char ch) {
+    if (ch < '1' || ch > '3')
+      throw std::invalid_argument("delay chain '" + std::string(indices) + "': bad index");
+    return ch - '0';
+  };
+  if (indices.size() < 2)
+    throw std::invalid_argument("delay chain '" + std::string(indices) + "' has no link");
+  for (std::size_t p = 0; p + 1 < indices.size(); ++p) {
+    const int i = sc(indices[p]), j = sc(indices[p + 1]);
+    if (i == j)
+      throw std::invalid_argument("delay chain '" + std::string(indices) + "' repeats a spacecraft");
+    c.push_back(mosa_of(i, j));
+  }
+  return c;
+}
+
+std::string chain_name(const Chain& c) {
+  std::string s;
+  for (std::size_t p = 0; p < c.size(); ++p) {
+    if (p == 0)
+      s += static_cast<char>('0' + sc_of(c[p]));
+    else if (sc_of(c[p]) != remote_sc_of(c[p - 1]))
+      throw std::invalid_argument("chain_name: links do not form a walk");
+    s += static_cast<char>('0' + remote_sc_of(c[p]));
+  }
+  return s;
+}
+
+namespace {
+// Hold the first/last valid value outside [first, last) so a shift stays continuous.
+void hold_edges(std::vector<double>& v, dsp::ValidRange r) {
+  if (r.empty()) return;
+  for (std::size_t k = 0; k < r.first; ++k) v[k] = v[r.first];
+  for (std::size_t k = r.last; k < v.size(); ++k) v[k] = v[r.last - 1];
+}
+}  // namespace
+
+ChainShift extend(const Delays& d, const ChainShift& c, Mosa link, const Options& opt) {
+  const std::size_t n = c.shift.size();
+  const dsp::FractionalShift at(n, d.fs, c.shift, opt.delay_order);
+  auto tau = at.apply(d.tau[link]);
+  auto tau_dot = at.apply(d.tau_dot[link]);
+  ChainShift out;
+  out.valid = dsp::intersect(c.valid, at.valid());
+  hold_edges(tau, at.valid());
+  hold_edges(tau_dot, at.valid());
+  out.shift.resize(n);
+  out.doppler.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    out.shift[k] = c.shift[k] - tau[k];
+    out.doppler[k] = opt.doppler ? c.doppler[k] * (1.0 - tau_dot[k]) : 1.0;
+  }
+  hold_edges(out.shift, out.valid);
+  return out;
+}
+
+ChainShift chain_shift(const Delays& d, const Chain& c, const Options& opt) {
+  const std::size_t n = d.size();
+  ChainShift s{std::vector<double>(n, 0.0), std::vector<double>(n, 1.0), {0, n}};
+  for (std::size_t p = 0; p < c.size(); ++p) {
+    if (p == 0) {  // the outermost delay is read at t itself: no interpolation
+      for (std::size_t k = 0; k < n; ++k) {
+        s.shift[k] = -d.tau[c[0]][k];
+        if (opt.doppler) s.doppler[k] = 1.0 - d.tau_dot[c[0]][k];
+      }
+    } else {
+      s = extend(d, s, c[p], opt);
+    }
+  }
+  return s;
+}
+
+dsp::Shifted doppler_delay(const Delays& d, const Chain& c, std::span<const double> x, const Options& opt) {
+  const auto cs = chain_shift(d, c, opt);
+  if (x.size() != cs.shift.size())
+    throw std::invalid_argument("doppler_delay: series has " + std::to_string(x.size()) +
+                                " samples, delays have " + std::to_string(cs.shift.size()));
+  const dsp::FractionalShift fsh(x.size(), d.fs, cs.shift, opt.data_order);
+  dsp::Shifted r{fsh.apply(x), dsp::intersect(cs.valid, fsh.valid())};
+  for (std::size_t k = 0; k < r.y.size(); ++k) r.y[k] = r.valid.contains(k) ? r.y[k] * cs.doppler[k] : 0.0;
+  return r;
+}
+
+}  // namespace ttlsim::tdi

@@ -1,0 +1,1 @@
+ttlsim_glob_tests(MODULE tdi DEPS ttlsim::tdi)
