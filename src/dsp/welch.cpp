@@ -14,20 +14,35 @@ namespace ttlsim::dsp {
 namespace {
 
 // Real-to-complex plans made with FFTW_ESTIMATE (no timing measurements: the same plan, hence
-// bit-identical results, on every run), cached per length for the life of the process.
+// bit-identical results, on every run), cached per length and destroyed at exit.
+class PlanCache {
+ public:
+  ~PlanCache() {
+    std::lock_guard<std::mutex> lock(fftw_planner_mutex());
+    for (auto& [n, p] : plans_) fftw_destroy_plan(p);
+  }
+  fftw_plan get(std::size_t n) {
+    std::lock_guard<std::mutex> lock(fftw_planner_mutex());
+    auto it = plans_.find(n);
+    if (it != plans_.end()) return it->second;
+    double* in = fftw_alloc_real(n);
+    fftw_complex* out = fftw_alloc_complex(n / 2 + 1);
+    fftw_plan p = fftw_plan_dft_r2c_1d(static_cast<int>(n), in, out, FFTW_ESTIMATE);
+    fftw_free(in);
+    fftw_free(out);
+    if (!p) throw NumericalError("welch: FFTW could not plan a transform of length " + std::to_string(n));
+    plans_.emplace(n, p);
+    return p;
+  }
+
+ private:
+  std::map<std::size_t, fftw_plan> plans_;
+};
+
 fftw_plan r2c_plan(std::size_t n) {
-  static std::map<std::size_t, fftw_plan> cache;
-  std::lock_guard<std::mutex> lock(fftw_planner_mutex());
-  auto it = cache.find(n);
-  if (it != cache.end()) return it->second;
-  double* in = fftw_alloc_real(n);
-  fftw_complex* out = fftw_alloc_complex(n / 2 + 1);
-  fftw_plan p = fftw_plan_dft_r2c_1d(static_cast<int>(n), in, out, FFTW_ESTIMATE);
-  fftw_free(in);
-  fftw_free(out);
-  if (!p) throw NumericalError("welch: FFTW could not plan a transform of length " + std::to_string(n));
-  cache.emplace(n, p);
-  return p;
+  fftw_planner_mutex();  // constructed first, so destroyed after the cache that locks it
+  static PlanCache cache;
+  return cache.get(n);
 }
 
 struct FftwFree {

@@ -226,19 +226,20 @@ TEST(Welch, WhiteNoiseHasUnitAsdAndParseval) {
               asd.size() - 2, integral / var);
 }
 
+// Plans for new lengths created concurrently from two threads (the planner is serialised by the
+// mutex) give the same bits as later serial calls.
 TEST(Welch, BitStableAndThreadSafe) {
   const auto x = column(read_rows("welch_input.txt"), 0);
   WelchOptions a, b;
-  a.nperseg = 500;
-  b.nperseg = 777;
-  const Spectrum ra = welch(x, 4.0, a), rb = welch(x, 4.0, b);
+  a.nperseg = 611;
+  b.nperseg = 733;
   Spectrum ta, tb;
   std::thread t1([&] { ta = welch(x, 4.0, a); });
   std::thread t2([&] { tb = welch(x, 4.0, b); });
   t1.join();
   t2.join();
-  EXPECT_EQ(ta.psd, ra.psd);
-  EXPECT_EQ(tb.psd, rb.psd);
+  EXPECT_EQ(ta.psd, welch(x, 4.0, a).psd);
+  EXPECT_EQ(tb.psd, welch(x, 4.0, b).psd);
 }
 
 TEST(Welch, RejectsBadOptions) {
