@@ -2,7 +2,7 @@
 file(GLOB TTLSIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(ttlsim ${TTLSIM_APP_SOURCES})
 target_include_directories(ttlsim PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(ttlsim PRIVATE ttlsim::core CLI11::CLI11 spdlog::spdlog ttlsim_hdf5 SUNDIALS::arkode_shared
+target_link_libraries(ttlsim PRIVATE ttlsim::core ttlsim::io ttlsim::dsp CLI11::CLI11 spdlog::spdlog ttlsim_hdf5 SUNDIALS::arkode_shared
                                      PkgConfig::FFTW3 ttlsim_options)
 execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse --short=12 HEAD OUTPUT_VARIABLE TTLSIM_GIT_REV
                 OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)

@@ -5,5 +5,6 @@
 namespace ttlsim::app {
 
 void register_version(CLI::App& app);
+void register_psd(CLI::App& app);
 
 }  // namespace ttlsim::app

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   app.add_flag("-v,--verbose", verbosity, "More log output (repeat for debug)");
   app.add_flag("-q,--quiet", quiet, "Only warnings and errors");
   ttlsim::app::register_version(app);
+  ttlsim::app::register_psd(app);
 
   auto logger = spdlog::stderr_color_mt("ttlsim");
   spdlog::set_default_logger(logger);

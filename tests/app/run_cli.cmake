@@ -1,0 +1,26 @@
+# Runs one ttlsim command line and checks how it ended (used by tests/app/CMakeLists.txt):
+#   cmake -DEXE=<ttlsim> -DARGS="a|b|c" -DRC=<expected exit code> [-DSTDERR_REGEX=<regex>]
+#         [-DSTDOUT_REGEX=<regex>] -P run_cli.cmake
+# For a failing run (RC ≠ 0) stderr must be exactly one line ("one clear line naming what is wrong").
+string(REPLACE "|" ";" args "${ARGS}")
+execute_process(COMMAND ${EXE} ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc STREQUAL RC)
+  message(FATAL_ERROR "exit code ${rc}, expected ${RC}\nstdout: ${out}\nstderr: ${err}")
+endif()
+if(DEFINED STDERR_REGEX AND NOT err MATCHES "${STDERR_REGEX}")
+  message(FATAL_ERROR "stderr does not match '${STDERR_REGEX}':\n${err}")
+endif()
+if(DEFINED STDOUT_REGEX AND NOT out MATCHES "${STDOUT_REGEX}")
+  message(FATAL_ERROR "stdout does not match '${STDOUT_REGEX}':\n${out}")
+endif()
+if(NOT RC STREQUAL "0")
+  string(REGEX MATCHALL "\n" newlines "${err}")
+  list(LENGTH newlines n_lines)
+  if(NOT n_lines EQUAL 1)
+    message(FATAL_ERROR "expected one line on stderr, got ${n_lines}:\n${err}")
+  endif()
+  if(NOT out STREQUAL "")
+    message(FATAL_ERROR "expected nothing on stdout for a failing run, got:\n${out}")
+  endif()
+endif()
+message(STATUS "exit code ${rc} as expected\n${err}")
