@@ -5,13 +5,30 @@
 // file-based orbits). Spacecraft are numbered 1, 2, 3; links/MOSAs use ttlsim::Mosa (paper order).
 // Vectors are expressed in the inertial frame J (ICRS/ecliptic barycentric axes), SI units.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
 
 #include "core/indexing.hpp"
+#include "core/time_grid.hpp"
 
 namespace ttlsim::orbits {
 
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
+
+// Position, velocity and acceleration of one spacecraft at one time [m, m/s, m/s²], frame J.
+struct State {
+  Vec3 x = Vec3::Zero();
+  Vec3 v = Vec3::Zero();
+  Vec3 a = Vec3::Zero();
+};
+
+// τ_ij and τ̇_ij of the six links on a time grid (paper link order), as produced by link_series().
+struct LinkSeries {
+  PerMosa<std::vector<double>> ltt;       // [s]
+  PerMosa<std::vector<double>> ltt_rate;  // [s/s]
+};
 
 class Orbits {
  public:
@@ -44,6 +61,24 @@ class Orbits {
 
   // Unit vector from spacecraft i towards spacecraft j at time t (instantaneous positions), J frame.
   Vec3 arm_direction(Mosa m, double t) const;
+
+  // --- additions (docs/physics-model/orbits.md) -------------------------------------------------
+  // Position, velocity and acceleration together (one interpolation instead of three).
+  virtual State state(int sc, double t) const;
+  // What these orbits are (kind, file), for error messages and provenance.
+  virtual std::string description() const { return "orbits"; }
+  // InputError naming description() and both ranges unless [t0, t1] ⊂ [t_begin, t_end].
+  void require_range(double t0, double t1) const;
+
+  // Vector versions on a whole time grid (a day at 16 Hz is 1.4 M samples × 6 links). Derived
+  // classes share the work between samples and links; the values equal the scalar calls to the
+  // iteration tolerance (docs/physics-model/orbits.md).
+  virtual LinkSeries link_series(const TimeGrid& grid) const;
+  PerSc<std::vector<double>> breathing_angles(const TimeGrid& grid) const;
+
+ protected:
+  // InputError unless t_begin() ≤ t ≤ t_end(); `what` names the quantity evaluated.
+  void check_time(double t, const char* what) const;
 };
 
 }  // namespace ttlsim::orbits

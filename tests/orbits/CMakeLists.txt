@@ -1,0 +1,1 @@
+ttlsim_glob_tests(MODULE orbits DEPS ttlsim::orbits TIMEOUT 120)
