@@ -7,6 +7,7 @@ PKGS=(
   libsundials-dev libcli11-dev libspdlog-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev
   librandom123-dev libtomlplusplus-dev libfftw3-dev nlohmann-json3-dev
   python3-numpy python3-scipy python3-matplotlib python3-h5py
+  slurm-wlm munge libpmix-dev
 )
 missing=()
 for p in "${PKGS[@]}"; do
