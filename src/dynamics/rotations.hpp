@@ -36,16 +36,45 @@ inline Mat3 rot_z(double a) {
   return m;
 }
 
+// sin and cos of one angle.
+struct SinCos {
+  double s = 0.0, c = 1.0;
+};
+
+inline SinCos sin_cos(double a) { return {std::sin(a), std::cos(a)}; }
+
+// sin/cos of a from those of a nearby a0 (the same angle at the start of the integration step):
+// sin(a0 + δ), cos(a0 + δ) with the Taylor series of sin δ, cos δ − 1 to δ⁵, δ⁴. For |δ| ≤ 1e-3 the
+// truncation (δ⁶/720 ≤ 1.4e-21) is far below rounding; larger δ falls back to the library. Within a
+// 1/16 s step the jitter angles move by ~1e-10 rad, so this replaces ~50 library calls per step.
+inline SinCos sin_cos_near(double a, double a0, const SinCos& r0) {
+  const double d = a - a0;
+  if (d == 0.0) return r0;
+  if (!(std::abs(d) <= 1e-3)) return sin_cos(a);
+  const double d2 = d * d;
+  const double sd = d * (1.0 - d2 * (1.0 / 6.0) * (1.0 - d2 * (1.0 / 20.0)));
+  const double cm1 = -0.5 * d2 * (1.0 - d2 * (1.0 / 12.0));
+  return {r0.s + (r0.s * cm1 + r0.c * sd), r0.c + (r0.c * cm1 - r0.s * sd)};
+}
+
+// T(α) = T_x(Θ)·T_y(H)·T_z(Φ) from the sines and cosines of (Θ, H, Φ), written out.
+inline Mat3 cardan_matrix(const SinCos& t, const SinCos& h, const SinCos& p) {
+  Mat3 m;
+  m << h.c * p.c, h.c * p.s, -h.s,                                          //
+      t.s * h.s * p.c - t.c * p.s, t.s * h.s * p.s + t.c * p.c, t.s * h.c,  //
+      t.c * h.s * p.c + t.s * p.s, t.c * h.s * p.s - t.s * p.c, t.c * h.c;
+  return m;
+}
+
+// α̇ = E(α)⁻¹·ω from the sines and cosines of (Θ, H).
+inline Vec3 cardan_rates(const SinCos& t, const SinCos& h, const Vec3& omega) {
+  const double a = omega(1) * t.s + omega(2) * t.c;
+  return {omega(0) + a * h.s / h.c, omega(1) * t.c - omega(2) * t.s, a / h.c};
+}
+
 // T(α) = T_x(Θ)·T_y(H)·T_z(Φ), written out (reference-frame components → rotated-frame components).
 inline Mat3 cardan_matrix(const Vec3& alpha) {
-  const double ct = std::cos(alpha(0)), st = std::sin(alpha(0));
-  const double ch = std::cos(alpha(1)), sh = std::sin(alpha(1));
-  const double cp = std::cos(alpha(2)), sp = std::sin(alpha(2));
-  Mat3 m;
-  m << ch * cp, ch * sp, -sh,                                   //
-      st * sh * cp - ct * sp, st * sh * sp + ct * cp, st * ch,  //
-      ct * sh * cp + st * sp, ct * sh * sp - st * cp, ct * ch;
-  return m;
+  return cardan_matrix(sin_cos(alpha(0)), sin_cos(alpha(1)), sin_cos(alpha(2)));
 }
 
 // Cardan angles of a rotation matrix T = T_x(Θ)T_y(H)T_z(Φ) (|H| < π/2), the inverse of cardan_matrix.
@@ -74,10 +103,7 @@ inline Mat3 cardan_rate_matrix_inverse(const Vec3& alpha) {
 
 // α̇ = E(α)⁻¹·ω without forming the matrix.
 inline Vec3 cardan_rates(const Vec3& alpha, const Vec3& omega) {
-  const double ct = std::cos(alpha(0)), st = std::sin(alpha(0));
-  const double ch = std::cos(alpha(1));
-  const double a = omega(1) * st + omega(2) * ct;
-  return {omega(0) + a * std::tan(alpha(1)), omega(1) * ct - omega(2) * st, a / ch};
+  return cardan_rates(sin_cos(alpha(0)), sin_cos(alpha(1)), omega);
 }
 
 // [v]×, the cross-product matrix: [v]×·w = v × w.

@@ -12,7 +12,16 @@ SpacecraftDynamics::SpacecraftDynamics(const PlantParameters& p, DynamicsOptions
       r_h_{housing_position(0, p.mosa.housing_radius, p.mosa.housing_z),
            housing_position(1, p.mosa.housing_radius, p.mosa.housing_z)} {}
 
-StepInputs SpacecraftDynamics::step_inputs(double t0, const ActuationInput& act, const OrbitInput& orbit) {
+namespace {
+// The 9 attitude angles of x in AngleCache order.
+std::array<double, 9> attitude_angles(const PlantState& x, const std::array<double, n_mosa_per_sc>& half) {
+  const Vec3 a = sc_alpha(x), m0 = mosa_alpha(x, 0), m1 = mosa_alpha(x, 1);
+  return {a(0), a(1), a(2), m0(0), m0(1), m0(2) + half[0], m1(0), m1(1), m1(2) + half[1]};
+}
+}  // namespace
+
+StepInputs SpacecraftDynamics::step_inputs(double t0, const ActuationInput& act, const OrbitInput& orbit,
+                                           const PlantState& x0) {
   StepInputs in;
   in.t0 = t0;
   in.omega_O = orbit.T_OJ * orbit.omega_OJ;
@@ -20,6 +29,8 @@ StepInputs SpacecraftDynamics::step_inputs(double t0, const ActuationInput& act,
   for (std::size_t i = 0; i < n_mosa_per_sc; ++i)
     in.half_breathing[i] = half_breathing_angle(i, orbit.breathing_angle);
   in.act = act;
+  in.angles.angle = attitude_angles(x0, in.half_breathing);
+  for (std::size_t k = 0; k < in.angles.angle.size(); ++k) in.angles.trig[k] = sin_cos(in.angles.angle[k]);
   return in;
 }
 
@@ -28,10 +39,15 @@ PlantState SpacecraftDynamics::derivative(const StepInputs& in, double t, const 
   const Mat3& i_sc = p_.spacecraft.inertia;
   const Mat3& i_mo = p_.mosa.inertia;
 
+  // Sines and cosines of the attitude angles, expanded about the start of the step.
+  const std::array<double, 9> ang = attitude_angles(x, in.half_breathing);
+  std::array<SinCos, 9> sc;
+  for (std::size_t k = 0; k < ang.size(); ++k)
+    sc[k] = sin_cos_near(ang[k], in.angles.angle[k], in.angles.trig[k]);
+
   // Spacecraft attitude, Eq. (eom-sc-attitude). Ω = T_BO T_OJ ω_O/J^J is the orbital-frame rate in B.
-  const Vec3 alpha = sc_alpha(x);
   const Vec3 w = sc_omega(x);
-  const Mat3 t_bo = T_BO(alpha);
+  const Mat3 t_bo = cardan_matrix(sc[0], sc[1], sc[2]);
   const Vec3 omega_o = in.omega_O + (t - in.t0) * in.omega_dot_O;
   const Vec3 big_omega = t_bo * omega_o;
   const Vec3 big_omega_dot_in = t_bo * in.omega_dot_O;  // T_BO T_OJ ω̇_O/J^J
@@ -43,7 +59,7 @@ PlantState SpacecraftDynamics::derivative(const StepInputs& in, double t, const 
   std::array<Vec3, n_mosa_per_sc> f_tm_b;
   Vec3 f_sc = in.act.thrust_force;
   for (std::size_t i = 0; i < n_mosa_per_sc; ++i) {
-    t_hb[i] = T_HB(mosa_alpha(x, i), in.half_breathing[i]);
+    t_hb[i] = cardan_matrix(sc[3 + 3 * i], sc[4 + 3 * i], sc[5 + 3 * i]);  // T_HiB
     f_tm_b[i] = t_hb[i].transpose() * in.act.tm_force[i];
     f_sc -= f_tm_b[i];
   }
@@ -54,7 +70,7 @@ PlantState SpacecraftDynamics::derivative(const StepInputs& in, double t, const 
                          + big_omega.cross(i_w);    // [Ω] × I ω
   const Vec3 rhs_terms = in.act.thrust_torque - i_sc * big_omega_dot_in - big_omega.cross(i_big_omega);
   const Vec3 w_dot = inv_i_sc_ * (rhs_terms - lhs_terms);
-  sc_alpha(dx) = cardan_rates(alpha, w);
+  sc_alpha(dx) = cardan_rates(sc[0], sc[1], w);
   sc_omega(dx) = w_dot;
 
   // Translation of B relative to the origin of O (the ideal, free-falling orbit), in O: the rotating-
@@ -70,7 +86,7 @@ PlantState SpacecraftDynamics::derivative(const StepInputs& in, double t, const 
     const Vec3 wm = mosa_omega(x, i);
     const Vec3 i_wm = i_mo * wm;
     const Vec3 gyro = wm.cross(i_wm) + (t_hb[i] * w).cross(i_wm) + (t_hb[i] * big_omega).cross(i_wm);
-    mosa_alpha(dx, i) = cardan_rates(mosa_alpha(x, i), wm);
+    mosa_alpha(dx, i) = cardan_rates(sc[3 + 3 * i], sc[4 + 3 * i], wm);
     mosa_omega(dx, i) = inv_i_mo_ * (in.act.mosa_torque[i] - gyro);
   }
 

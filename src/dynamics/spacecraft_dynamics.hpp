@@ -28,6 +28,13 @@ struct OrbitInput {
   double breathing_angle = 3.14159265358979323846 / 3.0;  // φ_b [rad]
 };
 
+// Sines and cosines of the 9 attitude angles at the start of a step, the expansion points of
+// sin_cos_near: spacecraft (Θ, H, Φ), then per MOSA (θ_i, η_i, φ_b^± + φ_i).
+struct AngleCache {
+  std::array<double, 9> angle{};
+  std::array<SinCos, 9> trig{};
+};
+
 // Everything the right-hand side needs during one step, computed once per step.
 struct StepInputs {
   double t0 = 0.0;                                     // start of the step [s]
@@ -35,6 +42,7 @@ struct StepInputs {
   Vec3 omega_dot_O = Vec3::Zero();                     // T_OJ ω̇_O/J^J = d/dt ω_O/J^O [rad/s²]
   std::array<double, n_mosa_per_sc> half_breathing{};  // φ_b^± [rad]
   ActuationInput act;
+  AngleCache angles;
 };
 
 struct DynamicsOptions {
@@ -47,7 +55,9 @@ class SpacecraftDynamics {
  public:
   explicit SpacecraftDynamics(const PlantParameters& p, DynamicsOptions options = {});
 
-  static StepInputs step_inputs(double t0, const ActuationInput& act, const OrbitInput& orbit);
+  // The step's inputs, with the angle cache expanded about the state x0 at t0.
+  static StepInputs step_inputs(double t0, const ActuationInput& act, const OrbitInput& orbit,
+                                const PlantState& x0);
 
   // dx/dt at time t in the step described by `in` (ω_O/J^O varies linearly over the step with the
   // held ω̇_O/J^O; forces and torques are held).

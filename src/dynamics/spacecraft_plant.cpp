@@ -12,7 +12,7 @@ SpacecraftPlant::SpacecraftPlant(const PlantParameters& p, DynamicsOptions optio
 
 void SpacecraftPlant::step(const ActuationInput& act, const OrbitInput& orbit) {
   const double t = time();
-  const StepInputs in = SpacecraftDynamics::step_inputs(t, act, orbit);
+  const StepInputs in = SpacecraftDynamics::step_inputs(t, act, orbit, x_);
   if (arkode_) {
     arkode_->step(in, t, x_);
   } else {

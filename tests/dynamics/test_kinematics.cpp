@@ -129,6 +129,24 @@ TEST(Kinematics, PointingTransformAgreesWithThePapersFirstOrderMatrixToSecondOrd
   }
 }
 
+TEST(Kinematics, SinCosNearAStepStartMatchesTheLibrary) {
+  // The step-local expansion used by the EOM: within 2 ulp-scale of std::sin/std::cos for offsets
+  // up to the 1e-3 rad cut-off, and the library value itself beyond it.
+  std::mt19937_64 gen(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int k = 0; k < 20000; ++k) {
+    const double a0 = 4.0 * u(gen);
+    const double d = std::pow(10.0, -12.0 + 9.0 * std::abs(u(gen))) * (u(gen) < 0 ? -1.0 : 1.0);
+    const double a = a0 + d;
+    const SinCos r = sin_cos_near(a, a0, sin_cos(a0));
+    EXPECT_NEAR(r.s, std::sin(a), 4.5e-16) << a0 << " " << d;
+    EXPECT_NEAR(r.c, std::cos(a), 4.5e-16) << a0 << " " << d;
+  }
+  const SinCos far = sin_cos_near(0.5, 0.49, sin_cos(0.49));
+  EXPECT_EQ(far.s, std::sin(0.5));
+  EXPECT_EQ(far.c, std::cos(0.5));
+}
+
 TEST(Kinematics, HousingsSitAtPlusMinusThirtyDegrees) {
   const Vec3 left = housing_position(0, 0.6, 0.1), right = housing_position(1, 0.6, 0.1);
   EXPECT_NEAR(std::atan2(left(1), left(0)), M_PI / 6.0, 1e-15);
