@@ -1,0 +1,1 @@
+ttlsim_glob_tests(MODULE control DEPS ttlsim::control)
