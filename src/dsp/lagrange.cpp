@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -51,6 +52,41 @@ void split(double samples, std::int64_t& whole, double& mu) {
   }
 }
 
+// Wider vector units give bit-identical results in the kernels below (no FMA is enabled, and each
+// lane only combines values of its own sample, in the scalar order), so they are cloned for
+// AVX-512 and AVX2 and chosen at load time.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
+#define TTLSIM_KERNEL __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define TTLSIM_KERNEL
+#endif
+
+constexpr std::size_t weight_chunk = 128;  // offsets per call of weights_kernel
+
+// weights_with for nq ≤ weight_chunk offsets at once, transposed (w[j·stride + q]): the prefix
+// products go into w, then each is multiplied by its suffix product and c_j.
+TTLSIM_KERNEL void weights_kernel(const double* c, int order, const double* __restrict mu, std::size_t nq,
+                                  double* __restrict w, std::size_t stride) {
+  const auto m = static_cast<std::size_t>(order) + 1;
+  const double h = static_cast<double>((order - 1) / 2);
+  for (std::size_t q = 0; q < nq; ++q) w[q] = 1.0;
+  for (std::size_t j = 0; j + 1 < m; ++j) {
+    const double node = static_cast<double>(j) - h;
+    const double* wj = w + j * stride;
+    double* wn = w + (j + 1) * stride;
+    for (std::size_t q = 0; q < nq; ++q) wn[q] = wj[q] * (mu[q] - node);
+  }
+  double suffix[weight_chunk];
+  for (std::size_t q = 0; q < nq; ++q) suffix[q] = 1.0;
+  for (std::size_t j = m; j-- > 0;) {
+    const double node = static_cast<double>(j) - h;
+    double* wj = w + j * stride;
+    for (std::size_t q = 0; q < nq; ++q) {
+      wj[q] *= suffix[q] * c[j];
+      suffix[q] *= mu[q] - node;
+    }
+  }
+}
 }  // namespace
 
 ValidRange intersect(ValidRange a, ValidRange b) {
@@ -77,28 +113,12 @@ void lagrange_weights_transposed(int order, std::span<const double> mu, std::spa
                                  std::size_t stride) {
   check_lagrange_order(order);
   const auto m = static_cast<std::size_t>(order) + 1;
-  const std::size_t nq = mu.size();
-  if (stride < nq || w.size() < m * stride)
+  if (stride < mu.size() || w.size() < m * stride)
     throw std::invalid_argument("lagrange_weights_transposed: output span too small");
   const auto c = node_constants(order);
-  const double h = static_cast<double>((order - 1) / 2);
-  // Same operations as weights_with, one offset per lane: prefix products into w, then suffix.
-  for (std::size_t q = 0; q < nq; ++q) w[q] = 1.0;
-  for (std::size_t j = 0; j + 1 < m; ++j) {
-    const double node = static_cast<double>(j) - h;
-    const double* wj = w.data() + j * stride;
-    double* wn = w.data() + (j + 1) * stride;
-    for (std::size_t q = 0; q < nq; ++q) wn[q] = wj[q] * (mu[q] - node);
-  }
-  std::vector<double> suffix(nq, 1.0);
-  for (std::size_t j = m; j-- > 0;) {
-    const double node = static_cast<double>(j) - h;
-    double* wj = w.data() + j * stride;
-    for (std::size_t q = 0; q < nq; ++q) {
-      wj[q] *= suffix[q] * c[j];
-      suffix[q] *= mu[q] - node;
-    }
-  }
+  for (std::size_t q0 = 0; q0 < mu.size(); q0 += weight_chunk)
+    weights_kernel(c.data(), order, mu.data() + q0, std::min(weight_chunk, mu.size() - q0), w.data() + q0,
+                   stride);
 }
 
 std::vector<double> lagrange_weights(int order, double mu) {
@@ -107,52 +127,184 @@ std::vector<double> lagrange_weights(int order, double mu) {
   return w;
 }
 
-FractionalShift::FractionalShift(std::size_t n, double fs, std::span<const double> shift_seconds, int order)
-    : n_(n), order_(order), constant_(false), start_(n), mu_(n) {
-  check_lagrange_order(order);
-  if (shift_seconds.size() != n)
-    throw std::invalid_argument("FractionalShift: " + std::to_string(shift_seconds.size()) + " shifts for " +
-                                std::to_string(n) + " samples");
-  const std::int64_t h = (order - 1) / 2;
-  const auto last_start = static_cast<std::int64_t>(n) - 1 - order;  // stencil must end ≤ n−1
-  bool in_run = false, run_done = false;
-  for (std::size_t k = 0; k < n; ++k) {
-    std::int64_t whole = 0;
-    split(fs * shift_seconds[k], whole, mu_[k]);
-    start_[k] = static_cast<std::int64_t>(k) + whole - h;
-    const bool ok = start_[k] >= 0 && start_[k] <= last_start;
-    if (ok && !in_run && !run_done) {
-      in_run = true;
-      valid_.first = k;
+namespace {
+
+constexpr std::size_t block = weight_chunk;  // samples per weight block ((order+1)·block weights)
+constexpr std::size_t lanes = 16;            // samples accumulated together in registers
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"  // internal helpers, always inlined: no ABI crosses here
+// Four samples in one vector (GCC vector extension: SSE2 pairs by default, one AVX register in
+// the AVX2 clone). Lane q only ever combines values of sample q, in the scalar order.
+using v4 = double __attribute__((vector_size(32)));
+inline v4 load4(const double* p) {
+  v4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store4(double* p, const v4& v) { std::memcpy(p, &v, sizeof v); }
+
+// y[kk] += f·g[kk]·Σ_j w[j·block + kk]·x[kk + j] for nb samples whose stencils start at x + kk.
+TTLSIM_KERNEL void kernel_contiguous(const double* w, std::size_t m, const double* x, const double* g,
+                                     double f, std::size_t nb, double* y) {
+  std::size_t kk0 = 0;
+  for (; kk0 + lanes <= nb; kk0 += lanes) {
+    v4 a0 = {}, a1 = {}, a2 = {}, a3 = {};
+    for (std::size_t j = 0; j < m; ++j) {
+      const double* wj = w + j * block + kk0;
+      const double* xj = x + kk0 + j;
+      a0 += load4(wj) * load4(xj);
+      a1 += load4(wj + 4) * load4(xj + 4);
+      a2 += load4(wj + 8) * load4(xj + 8);
+      a3 += load4(wj + 12) * load4(xj + 12);
     }
-    if (!ok && in_run) {
-      in_run = false;
-      run_done = true;
-      valid_.last = k;
+    const v4 acc[4] = {a0, a1, a2, a3};
+    for (std::size_t r = 0; r < 4; ++r) {
+      double* yr = y + kk0 + 4 * r;
+      store4(yr, load4(yr) + f * load4(g + kk0 + 4 * r) * acc[r]);
     }
   }
-  if (in_run) valid_.last = n;
+  for (; kk0 < nb; ++kk0) {
+    double acc = 0.0;
+    for (std::size_t j = 0; j < m; ++j) acc += w[j * block + kk0] * x[kk0 + j];
+    y[kk0] += f * g[kk0] * acc;
+  }
+}
+#pragma GCC diagnostic pop
+
+// The same for stencils starting at x + start[kk] (a block where the integer shift changes).
+void kernel_general(const double* w, std::size_t m, const double* x, const std::int64_t* start,
+                    const double* g, double f, std::size_t nb, double* y) {
+  for (std::size_t kk = 0; kk < nb; ++kk) {
+    const double* xs = x + start[kk];
+    double acc = 0.0;
+    for (std::size_t j = 0; j < m; ++j) acc += w[j * block + kk] * xs[j];
+    y[kk] += f * g[kk] * acc;
+  }
+}
+
+// Stencil start and μ of sample k at position k + p (p = fs·s in samples).
+inline void locate(std::size_t k, double p, std::int64_t h, std::int64_t& start, double& mu) {
+  std::int64_t whole = 0;
+  split(p, whole, mu);
+  start = static_cast<std::int64_t>(k) + whole - h;
+}
+
+// Shared block loop; shift(k) gives s_k [s]; a constant shift computes its weights once.
+template <class ShiftOf>
+void accumulate_impl(std::size_t n, double fs, int order, bool constant, ShiftOf shift_of,
+                     std::span<const ShiftTarget> targets, std::span<const double> gain, ValidRange range) {
+  check_lagrange_order(order);
+  if (!gain.empty() && gain.size() != n)
+    throw std::invalid_argument("accumulate_shifted: gain has " + std::to_string(gain.size()) +
+                                " samples, shift has " + std::to_string(n));
+  range = intersect(range, {0, n});
+  if (targets.empty() || range.empty()) return;
+  const auto m = static_cast<std::size_t>(order) + 1;
+  const std::int64_t h = (order - 1) / 2, last_start = static_cast<std::int64_t>(n) - 1 - order;
+  const auto c = node_constants(order);
+  std::vector<double> w(m * block), mu(block), ones(gain.empty() ? block : 0, 1.0);
+  std::vector<std::int64_t> st(block);
+  bool have_weights = false;
+  for (std::size_t k0 = range.first; k0 < range.last; k0 += block) {
+    const std::size_t nb = std::min(block, range.last - k0);
+    bool contiguous = true;
+    for (std::size_t kk = 0; kk < nb; ++kk) {
+      locate(k0 + kk, fs * shift_of(k0 + kk), h, st[kk], mu[kk]);
+      contiguous = contiguous && st[kk] == st[0] + static_cast<std::int64_t>(kk);
+    }
+    if (st[0] < 0 || st[nb - 1] > last_start ||
+        !(contiguous ||
+          std::all_of(st.begin(), st.begin() + nb, [&](auto v) { return v >= 0 && v <= last_start; })))
+      throw std::out_of_range("accumulate_shifted: a stencil leaves the data (range outside shift_valid)");
+    if (!constant || !have_weights) {  // a constant shift has the same weights in every block
+      if (constant) std::fill(mu.begin(), mu.end(), mu[0]);
+      weights_kernel(c.data(), order, mu.data(), constant ? block : nb, w.data(), block);
+      have_weights = true;
+    }
+    const double* g = gain.empty() ? ones.data() : gain.data() + k0;
+    for (const ShiftTarget& t : targets) {
+      if (contiguous)
+        kernel_contiguous(w.data(), m, t.x + st[0], g, t.factor, nb, t.y + k0);
+      else
+        kernel_general(w.data(), m, t.x, st.data(), g, t.factor, nb, t.y + k0);
+    }
+  }
+}
+
+}  // namespace
+
+ValidRange shift_valid(std::span<const double> shift_seconds, double fs, int order) {
+  check_lagrange_order(order);
+  const std::size_t n = shift_seconds.size();
+  const std::int64_t h = (order - 1) / 2, last_start = static_cast<std::int64_t>(n) - 1 - order;
+  ValidRange r;
+  bool in_run = false;
+  for (std::size_t k = 0; k < n; ++k) {
+    std::int64_t start = 0;
+    double mu = 0.0;
+    locate(k, fs * shift_seconds[k], h, start, mu);
+    const bool ok = start >= 0 && start <= last_start;
+    if (ok && !in_run) {
+      in_run = true;
+      r.first = k;
+    }
+    if (!ok && in_run) {
+      r.last = k;
+      return r;
+    }
+  }
+  if (in_run) r.last = n;
+  return r;
+}
+
+void accumulate_shifted(std::span<const double> shift_seconds, double fs, int order,
+                        std::span<const ShiftTarget> targets, std::span<const double> gain,
+                        ValidRange range) {
+  accumulate_impl(
+      shift_seconds.size(), fs, order, false, [&](std::size_t k) { return shift_seconds[k]; }, targets, gain,
+      range);
+}
+
+FractionalShift::FractionalShift(double fs, std::vector<double> shift_seconds, int order)
+    : n_(shift_seconds.size()), fs_(fs), order_(order), shift_(std::move(shift_seconds)) {
+  valid_ = shift_valid(shift_, fs_, order_);
 }
 
 FractionalShift::FractionalShift(std::size_t n, double fs, double shift_seconds, int order)
-    : n_(n), order_(order), constant_(true), start_(1), mu_(1) {
+    : n_(n), fs_(fs), order_(order), shift_{shift_seconds} {
   check_lagrange_order(order);
   const std::int64_t h = (order - 1) / 2;
-  std::int64_t whole = 0;
-  split(fs * shift_seconds, whole, mu_[0]);
-  start_[0] = whole - h;
-  // Valid k: 0 ≤ k + start_0 and k + start_0 + order ≤ n − 1.
-  const std::int64_t first = std::max<std::int64_t>(0, -start_[0]);
+  std::int64_t start0 = 0;
+  double mu = 0.0;
+  locate(0, fs * shift_seconds, h, start0, mu);
+  // Valid k: 0 ≤ k + start0 and k + start0 + order ≤ n − 1.
+  const std::int64_t first = std::max<std::int64_t>(0, -start0);
   const std::int64_t last =
-      std::min<std::int64_t>(static_cast<std::int64_t>(n), static_cast<std::int64_t>(n) - order - start_[0]);
+      std::min<std::int64_t>(static_cast<std::int64_t>(n), static_cast<std::int64_t>(n) - order - start0);
   if (last > first) valid_ = {static_cast<std::size_t>(first), static_cast<std::size_t>(last)};
 }
 
-void FractionalShift::weights(std::size_t k0, std::size_t k1, std::span<double> w) const {
-  const auto m = static_cast<std::size_t>(order_) + 1;
-  if (w.size() < (k1 - k0) * m) throw std::invalid_argument("FractionalShift::weights: span too small");
-  const auto c = node_constants(order_);
-  for (std::size_t k = k0; k < k1; ++k) weights_with(c, order_, mu(k), w.data() + (k - k0) * m);
+std::int64_t FractionalShift::start(std::size_t k) const {
+  std::int64_t s = 0;
+  double mu = 0.0;
+  locate(k, fs_ * shift_[constant() ? 0 : k], (order_ - 1) / 2, s, mu);
+  return s;
+}
+
+double FractionalShift::mu(std::size_t k) const {
+  std::int64_t s = 0;
+  double mu = 0.0;
+  locate(k, fs_ * shift_[constant() ? 0 : k], (order_ - 1) / 2, s, mu);
+  return mu;
+}
+
+void FractionalShift::accumulate(std::span<const ShiftTarget> targets, std::span<const double> gain,
+                                 ValidRange range) const {
+  const bool c = constant();
+  accumulate_impl(
+      n_, fs_, order_, c, [&](std::size_t k) { return shift_[c ? 0 : k]; }, targets, gain,
+      intersect(range, valid_));
 }
 
 std::vector<double> FractionalShift::apply(std::span<const double> x) const {
@@ -160,35 +312,16 @@ std::vector<double> FractionalShift::apply(std::span<const double> x) const {
     throw std::invalid_argument("FractionalShift::apply: series has " + std::to_string(x.size()) +
                                 " samples, shift was prepared for " + std::to_string(n_));
   std::vector<double> y(n_, 0.0);
-  const auto m = static_cast<std::size_t>(order_) + 1;
-  if (constant_) {
-    const auto w = lagrange_weights(order_, mu_[0]);
-    for (std::size_t k = valid_.first; k < valid_.last; ++k) {
-      const double* xs = x.data() + start(k);
-      double acc = 0.0;
-      for (std::size_t j = 0; j < m; ++j) acc += w[j] * xs[j];
-      y[k] = acc;
-    }
-    return y;
-  }
-  constexpr std::size_t block = 256;
-  std::vector<double> w(block * m);
-  for (std::size_t k0 = valid_.first; k0 < valid_.last; k0 += block) {
-    const std::size_t k1 = std::min(k0 + block, valid_.last);
-    weights(k0, k1, w);
-    for (std::size_t k = k0; k < k1; ++k) {
-      const double* xs = x.data() + start(k);
-      const double* wk = w.data() + (k - k0) * m;
-      double acc = 0.0;
-      for (std::size_t j = 0; j < m; ++j) acc += wk[j] * xs[j];
-      y[k] = acc;
-    }
-  }
+  const ShiftTarget t{x.data(), y.data(), 1.0};
+  accumulate(std::span<const ShiftTarget>(&t, 1), {}, valid_);
   return y;
 }
 
 Shifted shift(std::span<const double> x, double fs, std::span<const double> shift_seconds, int order) {
-  const FractionalShift s(x.size(), fs, shift_seconds, order);
+  if (shift_seconds.size() != x.size())
+    throw std::invalid_argument("shift: " + std::to_string(shift_seconds.size()) + " shifts for " +
+                                std::to_string(x.size()) + " samples");
+  const FractionalShift s(fs, std::vector<double>(shift_seconds.begin(), shift_seconds.end()), order);
   return {s.apply(x), s.valid()};
 }
 

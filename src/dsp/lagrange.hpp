@@ -43,38 +43,53 @@ std::vector<double> lagrange_weights(int order, double mu);
 void lagrange_weights_transposed(int order, std::span<const double> mu, std::span<double> w,
                                  std::size_t stride);
 
-// A (time-varying) shift of a series of n samples prepared once: the stencil start and the
-// fractional offset of every sample. Applying it to several series of the same length reuses it.
+// One series to shift and accumulate: y[k] += factor·gain[k]·x(t_k + s_k); x and y point to
+// series of the shift's length.
+struct ShiftTarget {
+  const double* x;
+  double* y;
+  double factor;
+};
+
+// Valid samples of a shift series s_k [s] at fs for a stencil of `order`: the first contiguous
+// run of samples whose stencil lies inside [0, n).
+ValidRange shift_valid(std::span<const double> shift_seconds, double fs, int order);
+
+// Accumulate every target for k in range (which must lie inside shift_valid(); std::out_of_range
+// otherwise) with the stencils of the shift series. gain holds one factor per sample or is empty
+// (1). Each block's weights are computed once and used for all targets, so shifting many series
+// by the same shift costs little more than their multiply-adds. Per sample the sum runs over the
+// stencil in order, so results do not depend on the block size or the CPU's vector width.
+void accumulate_shifted(std::span<const double> shift_seconds, double fs, int order,
+                        std::span<const ShiftTarget> targets, std::span<const double> gain, ValidRange range);
+
+// A (time-varying or constant) shift of series of n samples, with its valid range, prepared once
+// and applied to any number of series.
 class FractionalShift {
  public:
-  // shift_seconds[k] = s_k (one per sample, size n).
-  FractionalShift(std::size_t n, double fs, std::span<const double> shift_seconds, int order);
-  // The same constant shift s for every sample.
+  // shift_seconds[k] = s_k (one per sample); n = shift_seconds.size().
+  FractionalShift(double fs, std::vector<double> shift_seconds, int order);
+  // The same constant shift s for every one of n samples.
   FractionalShift(std::size_t n, double fs, double shift_seconds, int order);
 
   std::size_t size() const { return n_; }
   int order() const { return order_; }
   ValidRange valid() const { return valid_; }
-  // Index of the first stencil sample of output sample k (meaningful for k in valid()).
-  std::int64_t start(std::size_t k) const {
-    return start_[constant_ ? 0 : k] + (constant_ ? std::int64_t(k) : 0);
-  }
-  double mu(std::size_t k) const { return mu_[constant_ ? 0 : k]; }
-  bool constant() const { return constant_; }
+  bool constant() const { return shift_.size() == 1; }
+  // Index of the first stencil sample of output sample k, and the fractional offset μ ∈ [0, 1).
+  std::int64_t start(std::size_t k) const;
+  double mu(std::size_t k) const;
 
-  // Weights of output samples k0 … k1−1, row-major with order+1 weights per sample
-  // (w.size() ≥ (k1 − k0)·(order + 1)).
-  void weights(std::size_t k0, std::size_t k1, std::span<double> w) const;
-
+  // accumulate_shifted() with this shift, for k in range ∩ valid().
+  void accumulate(std::span<const ShiftTarget> targets, std::span<const double> gain, ValidRange range) const;
   // y[k] = x(t_k + s_k) on valid(), 0 elsewhere. x.size() must equal size().
   std::vector<double> apply(std::span<const double> x) const;
 
  private:
   std::size_t n_;
+  double fs_;
   int order_;
-  bool constant_;
-  std::vector<std::int64_t> start_;  // stencil start i0 − (order−1)/2 (for a constant shift: of k = 0)
-  std::vector<double> mu_;
+  std::vector<double> shift_;  // [s], one per sample or a single constant
   ValidRange valid_;
 };
 

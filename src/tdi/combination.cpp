@@ -1,6 +1,7 @@
 #include "tdi/combination.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -53,31 +54,40 @@ PreparedCombination::PreparedCombination(std::vector<Combination> outputs, const
     n_inputs_ = std::max(n_inputs_, outputs_[o].n_inputs());
     for (const Term& t : outputs_[o].terms) by_chain[t.chain].push_back({o, t.input, t.factor});
   }
-  // Walk the chains in lexicographic order keeping the shifts of the current prefix path, so a
-  // shared prefix (Ḋ_121 inside Ḋ_12131 …) is interpolated once.
-  std::vector<std::pair<Chain, ChainShift>> path;
-  for (auto& [c, uses] : by_chain) {
-    PreparedChain pc;
-    pc.chain = c;
-    if (c.empty()) {
-      pc.valid = {0, n_};
-    } else {
-      while (!path.empty() && !(path.back().first.size() < c.size() &&
-                                std::equal(path.back().first.begin(), path.back().first.end(), c.begin())))
-        path.pop_back();
-      while (path.empty() || path.back().first.size() < c.size()) {
-        const std::size_t len = path.empty() ? 1 : path.back().first.size() + 1;
-        Chain prefix(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(len));
-        ChainShift s =
-            path.empty() ? chain_shift(d, prefix, opt) : extend(d, path.back().second, c[len - 1], opt);
-        path.emplace_back(std::move(prefix), std::move(s));
-      }
-      const ChainShift& s = path.back().second;
-      pc.stencil.emplace(n_, d.fs, s.shift, opt.data_order);
-      pc.doppler = s.doppler;
-      pc.valid = dsp::intersect(s.valid, pc.stencil->valid());
+  // Depth-first over the tree of chain prefixes: a shared prefix (Ḋ_121 inside Ḋ_12131 …) is
+  // interpolated once, and a node's shift moves into its prepared chain after its children used it.
+  std::map<Chain, PreparedChain> prepared;
+  auto children = [&](const Chain& prefix) {
+    std::vector<Mosa> next;
+    for (const auto& [c, u] : by_chain)
+      if (c.size() > prefix.size() && std::equal(prefix.begin(), prefix.end(), c.begin()) &&
+          std::find(next.begin(), next.end(), c[prefix.size()]) == next.end())
+        next.push_back(c[prefix.size()]);
+    return next;
+  };
+  std::function<void(const Chain&, ChainShift)> visit = [&](const Chain& prefix, ChainShift s) {
+    for (Mosa l : children(prefix)) {
+      Chain child = prefix;
+      child.push_back(l);
+      visit(child, extend(d, s, l, opt));
     }
-    chains_.push_back(std::move(pc));
+    if (!by_chain.contains(prefix)) return;
+    PreparedChain pc;
+    pc.chain = prefix;
+    pc.stencil.emplace(d.fs, std::move(s.shift), opt.data_order);
+    pc.doppler = std::move(s.doppler);
+    pc.valid = dsp::intersect(s.valid, pc.stencil->valid());
+    prepared.emplace(prefix, std::move(pc));
+  };
+  for (Mosa root : children({})) visit({root}, chain_shift(d, {root}, opt));
+  for (auto& [c, uses] : by_chain) {
+    if (c.empty()) {
+      PreparedChain id;
+      id.valid = {0, n_};
+      chains_.push_back(std::move(id));
+    } else {
+      chains_.push_back(std::move(prepared.at(c)));
+    }
     uses_.push_back(std::move(uses));
   }
 }
@@ -91,44 +101,6 @@ dsp::ValidRange PreparedCombination::term_valid(const PreparedChain& c, dsp::Val
   while (last > first && c.stencil->start(last - 1) + order_ > b - 1) --last;
   return {first, last};
 }
-
-namespace {
-
-constexpr std::size_t block = 128;
-
-// y[kk] += f·dop[kk]·Σ_j w[j][kk]·x[kk + j] for nb samples whose stencils start at x + kk.
-void apply_contiguous(const double* w, std::size_t m, const double* x, const double* dop, double f,
-                      std::size_t nb, double* y) {
-  constexpr std::size_t lanes = 8;
-  std::size_t kk0 = 0;
-  for (; kk0 + lanes <= nb; kk0 += lanes) {
-    double acc[lanes] = {};
-    for (std::size_t j = 0; j < m; ++j) {
-      const double* wj = w + j * block + kk0;
-      const double* xj = x + kk0 + j;
-      for (std::size_t q = 0; q < lanes; ++q) acc[q] += wj[q] * xj[q];
-    }
-    for (std::size_t q = 0; q < lanes; ++q) y[kk0 + q] += f * dop[kk0 + q] * acc[q];
-  }
-  for (; kk0 < nb; ++kk0) {
-    double acc = 0.0;
-    for (std::size_t j = 0; j < m; ++j) acc += w[j * block + kk0] * x[kk0 + j];
-    y[kk0] += f * dop[kk0] * acc;
-  }
-}
-
-// The same for stencils starting at x + start[kk].
-void apply_general(const double* w, std::size_t m, const double* x, const std::int64_t* start,
-                   const double* dop, double f, std::size_t nb, double* y) {
-  for (std::size_t kk = 0; kk < nb; ++kk) {
-    const double* xs = x + start[kk];
-    double acc = 0.0;
-    for (std::size_t j = 0; j < m; ++j) acc += w[j * block + kk] * xs[j];
-    y[kk] += f * dop[kk] * acc;
-  }
-}
-
-}  // namespace
 
 std::vector<Evaluated> PreparedCombination::evaluate(std::span<const InputSet> sets) const {
   std::vector<Evaluated> res(sets.size());
@@ -149,16 +121,7 @@ std::vector<Evaluated> PreparedCombination::evaluate(std::span<const InputSet> s
       res[s].valid = dsp::intersect(res[s].valid, term_valid(c, set.valid));
   }
 
-  const auto m = static_cast<std::size_t>(order_) + 1;
-  std::vector<double> w(m * block);
-  double mu[block];
-  std::int64_t start[block];
-  struct Task {
-    const double* x;
-    double* y;
-    double factor;
-  };
-  std::vector<Task> tasks;
+  std::vector<dsp::ShiftTarget> tasks;
   for (std::size_t ci = 0; ci < chains_.size(); ++ci) {
     const PreparedChain& c = chains_[ci];
     tasks.clear();
@@ -168,30 +131,11 @@ std::vector<Evaluated> PreparedCombination::evaluate(std::span<const InputSet> s
           tasks.push_back({sets[s].series[u.input].data(), res[s].out[u.output].data(), u.factor});
     if (tasks.empty()) continue;
     if (!c.stencil) {
-      for (const Task& t : tasks)
+      for (const auto& t : tasks)
         for (std::size_t k = 0; k < n_; ++k) t.y[k] += t.factor * t.x[k];
       continue;
     }
-    const dsp::FractionalShift& st = *c.stencil;
-    for (std::size_t k0 = c.valid.first; k0 < c.valid.last; k0 += block) {
-      const std::size_t nb = std::min(block, c.valid.last - k0);
-      bool contiguous = true;
-      const std::int64_t offset = st.start(k0) - static_cast<std::int64_t>(k0);
-      for (std::size_t kk = 0; kk < nb; ++kk) {
-        mu[kk] = st.mu(k0 + kk);
-        start[kk] = st.start(k0 + kk);
-        contiguous = contiguous && start[kk] == offset + static_cast<std::int64_t>(k0 + kk);
-      }
-      dsp::lagrange_weights_transposed(order_, std::span<const double>(mu, nb), w, block);
-      const double* dop = c.doppler.data() + k0;
-      for (const Task& t : tasks) {
-        if (contiguous)
-          apply_contiguous(w.data(), m, t.x + static_cast<std::int64_t>(k0) + offset, dop, t.factor, nb,
-                           t.y + k0);
-        else
-          apply_general(w.data(), m, t.x, start, dop, t.factor, nb, t.y + k0);
-      }
-    }
+    c.stencil->accumulate(tasks, c.doppler, c.valid);
   }
   for (auto& r : res)
     for (auto& y : r.out) {

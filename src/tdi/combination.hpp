@@ -50,7 +50,7 @@ struct Evaluated {
 
 // Several output combinations prepared for one set of delays. Preparation computes, once per
 // distinct chain, the total shift, the Doppler factor and the data stencil positions of every
-// sample (24 bytes per sample and chain). Evaluation computes each chain's Lagrange weights block
+// sample (16 bytes per sample and chain). Evaluation computes each chain's Lagrange weights block
 // by block once and applies them to every input set of the call: pass all input sets that share
 // the delays (full readout and regressors) in one evaluate() call.
 class PreparedCombination {

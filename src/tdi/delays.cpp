@@ -66,19 +66,17 @@ void hold_edges(std::vector<double>& v, dsp::ValidRange r) {
 
 ChainShift extend(const Delays& d, const ChainShift& c, Mosa link, const Options& opt) {
   const std::size_t n = c.shift.size();
-  const dsp::FractionalShift at(n, d.fs, c.shift, opt.delay_order);
-  auto tau = at.apply(d.tau[link]);
-  auto tau_dot = at.apply(d.tau_dot[link]);
-  ChainShift out;
-  out.valid = dsp::intersect(c.valid, at.valid());
-  hold_edges(tau, at.valid());
-  hold_edges(tau_dot, at.valid());
-  out.shift.resize(n);
-  out.doppler.resize(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    out.shift[k] = c.shift[k] - tau[k];
-    out.doppler[k] = opt.doppler ? c.doppler[k] * (1.0 - tau_dot[k]) : 1.0;
-  }
+  if (d.tau[link].size() != n || d.tau_dot[link].size() != n)
+    throw std::invalid_argument("extend: delays of link " + std::string(name(link)) +
+                                " do not match the chain");
+  const dsp::ValidRange at = dsp::shift_valid(c.shift, d.fs, opt.delay_order);
+  // s ← s − τ(t + s) and, in `doppler`, τ̇(t + s) first, then d ← d·(1 − τ̇(t + s)).
+  ChainShift out{c.shift, std::vector<double>(n, 0.0), dsp::intersect(c.valid, at)};
+  const dsp::ShiftTarget both[] = {{d.tau[link].data(), out.shift.data(), -1.0},
+                                   {d.tau_dot[link].data(), out.doppler.data(), 1.0}};
+  dsp::accumulate_shifted(c.shift, d.fs, opt.delay_order, both, {}, at);
+  for (std::size_t k = 0; k < n; ++k)
+    out.doppler[k] = opt.doppler ? c.doppler[k] * (1.0 - out.doppler[k]) : 1.0;
   hold_edges(out.shift, out.valid);
   return out;
 }
@@ -104,7 +102,7 @@ dsp::Shifted doppler_delay(const Delays& d, const Chain& c, std::span<const doub
   if (x.size() != cs.shift.size())
     throw std::invalid_argument("doppler_delay: series has " + std::to_string(x.size()) +
                                 " samples, delays have " + std::to_string(cs.shift.size()));
-  const dsp::FractionalShift fsh(x.size(), d.fs, cs.shift, opt.data_order);
+  const dsp::FractionalShift fsh(d.fs, cs.shift, opt.data_order);
   dsp::Shifted r{fsh.apply(x), dsp::intersect(cs.valid, fsh.valid())};
   for (std::size_t k = 0; k < r.y.size(); ++k) r.y[k] = r.valid.contains(k) ? r.y[k] * cs.doppler[k] : 0.0;
   return r;

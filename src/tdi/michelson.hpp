@@ -42,7 +42,7 @@ struct LinkInputs {
 };
 LinkInputs inputs_of(const LinkSeries& s);
 
-// X, Y, Z prepared once for a set of delays (43 distinct chains, ~1 KB per sample), evaluated on
+// X, Y, Z prepared once for a set of delays (43 distinct chains, 0.7 KB per sample), evaluated on
 // many input sets: evaluate() computes each chain's Lagrange weights once per call and applies
 // them to every set, so pass the full readout and all regressors together.
 class MichelsonTdi {
