@@ -1,0 +1,1 @@
+ttlsim_module(NAME sensing SOURCES dws.cpp test_mass_sensors.cpp DEPS ttlsim::dynamics)

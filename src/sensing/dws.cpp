@@ -1,0 +1,86 @@
+#include "sensing/dws.hpp"
+
+#include <cmath>
+
+#include "dynamics/frames.hpp"
+
+namespace ttlsim::sensing {
+
+namespace {
+
+// cos a − 1 without cancellation.
+double cos_m1(double a) {
+  const double s = std::sin(0.5 * a);
+  return -2.0 * s * s;
+}
+
+// D = T_x(a)ᵀ − 1, T_y(a)ᵀ − 1, T_z(a)ᵀ − 1 (see dynamics/rotations.hpp for T_x, T_y, T_z).
+Mat3 dx_t(double a) {
+  const double s = std::sin(a), cm = cos_m1(a);
+  Mat3 d;
+  d << 0.0, 0.0, 0.0, 0.0, cm, -s, 0.0, s, cm;
+  return d;
+}
+Mat3 dy_t(double a) {
+  const double s = std::sin(a), cm = cos_m1(a);
+  Mat3 d;
+  d << cm, 0.0, s, 0.0, 0.0, 0.0, -s, 0.0, cm;
+  return d;
+}
+Mat3 dz_t(double a) {
+  const double s = std::sin(a), cm = cos_m1(a);
+  Mat3 d;
+  d << cm, -s, 0.0, s, cm, 0.0, 0.0, 0.0, 0.0;
+  return d;
+}
+
+}  // namespace
+
+Vec3 pointing_direction(const Vec3& alpha_sc, double eta_i, double phi_i, double half_breathing) {
+  // T_OB − 1 = [T_x(Θ)T_y(H)T_z(Φ)]ᵀ − 1 = (1 + D_z)(1 + D_y)(1 + D_x) − 1, accumulated in small parts.
+  const Mat3 d_z = dz_t(alpha_sc(2)), d_y = dy_t(alpha_sc(1)), d_x = dx_t(alpha_sc(0));
+  const Mat3 p = d_z + d_y + d_z * d_y;
+  const Mat3 m = p + d_x + p * d_x;
+  // T_z(φ_b) T_OB T_z(φ_b)ᵀ = 1 + T_z(φ_b) M T_z(φ_b)ᵀ, using T_z(φ_b + φ_i)ᵀ = T_z(φ_b)ᵀ T_z(φ_i)ᵀ.
+  const Mat3 r = dynamics::rot_z(half_breathing);
+  const Mat3 a = r * m * r.transpose();
+  // b = (T_z(φ_i)ᵀ T_y(η_i)ᵀ − 1)·e_x = (cos φ cos η − 1, sin φ cos η, −sin η).
+  const double ce = std::cos(eta_i);
+  const Vec3 b(cos_m1(phi_i) * ce + cos_m1(eta_i), std::sin(phi_i) * ce, -std::sin(eta_i));
+  // v = (1 + A)(e_x + b) = e_x + b + A(e_x + b).
+  const Vec3 u(1.0 + b(0), b(1), b(2));
+  const Vec3 au = a * u;
+  return {1.0 + (b(0) + au(0)), b(1) + au(1), b(2) + au(2)};
+}
+
+DwsAngles dws_nonlinear(const Vec3& alpha_sc, double eta_i, double phi_i, double half_breathing) {
+  const Vec3 v = pointing_direction(alpha_sc, eta_i, phi_i, half_breathing);
+  return {-std::asin(v(2)), std::atan2(v(1), v(0))};
+}
+
+DwsAngles dws_first_order(const Vec3& alpha_sc, double eta_i, double phi_i, double half_breathing) {
+  return {eta_i + alpha_sc(1) * std::cos(half_breathing) - alpha_sc(0) * std::sin(half_breathing),
+          alpha_sc(2) + phi_i};
+}
+
+DwsReadout dws_readout(const dynamics::PlantState& x, double breathing_angle, const DwsNoise& noise) {
+  DwsReadout r;
+  const Vec3 alpha_sc = dynamics::sc_alpha(x);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const Vec3 m = dynamics::mosa_alpha(x, i);
+    const DwsAngles d =
+        dws_nonlinear(alpha_sc, m(1), m(2), dynamics::half_breathing_angle(i, breathing_angle));
+    r.mosa[i] = {d.eta + noise.mosa[i].eta, d.phi + noise.mosa[i].phi};
+  }
+  return r;
+}
+
+DwsControlInputs controller_combinations(const DwsReadout& r) {
+  const DwsAngles& m1 = r.mosa[0];
+  const DwsAngles& m2 = r.mosa[1];
+  return {m2.eta - m1.eta, (m1.eta + m2.eta) / std::sqrt(3.0), 0.5 * (m1.phi + m2.phi), m1.phi - m2.phi};
+}
+
+double white_sigma(double asd, double fs) { return asd * std::sqrt(0.5 * fs); }
+
+}  // namespace ttlsim::sensing

@@ -1,0 +1,1 @@
+ttlsim_glob_tests(MODULE sensing DEPS ttlsim::sensing)
