@@ -8,9 +8,11 @@
 namespace ttlsim::orbits {
 namespace {
 constexpr double c = constants::c;
-// Iterations stop when successive τ differ by ≤ 4e-15 s (two ulps of 8.3 s); each iteration gains
-// a factor |v|/c ≈ 1e-4, so this takes 3–4 iterations from the instantaneous distance.
-constexpr double tolerance = 4e-15;
+// Each iteration gains a factor |v|/c ≈ 1e-4. Heliocentric positions are rounded to ulp(1 au) ≈
+// 3e-5 m, so |x_i − x_j(t − τ)|/c itself is only defined to ~1e-13 s and successive iterates can
+// differ by that much forever. Stopping at a step ≤ 1e-12 s leaves a contraction error ≤ 1e-16 s,
+// far below that rounding: 2–3 iterations from the instantaneous distance, 1 from a warm start.
+constexpr double tolerance = 1e-12;
 constexpr int max_iterations = 20;
 }  // namespace
 

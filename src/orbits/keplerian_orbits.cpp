@@ -23,6 +23,11 @@ KeplerianOrbits::KeplerianOrbits(const KeplerianParameters& p) : GeometricLtt(p.
   cos_i_ = std::cos(inc_);
   sin_i_ = std::sin(inc_);
   sqrt_1me2_ = std::sqrt(1.0 - e_ * e_);
+  for (int k = 1; k <= 3; ++k) {
+    theta_.sc(k) = 2.0 * constants::pi * (k - 1) / 3.0;
+    cos_lambda_.sc(k) = std::cos(p.lambda1 + theta_.sc(k));
+    sin_lambda_.sc(k) = std::sin(p.lambda1 + theta_.sc(k));
+  }
 }
 
 double KeplerianOrbits::t_begin() const { return -std::numeric_limits<double>::infinity(); }
@@ -42,9 +47,8 @@ State KeplerianOrbits::state(int sc, double t) const {
 }
 
 State KeplerianOrbits::kepler_state(int sc, double t) const {
-  const double theta = 2.0 * constants::pi * (sc - 1) / 3.0;
   // Mean anomaly m_k = m_1 − θ_k + n(t − t_init), reduced to [−π, π] before solving.
-  const double M = std::remainder(p_.m1 - theta + n_ * (t - p_.t_init), 2.0 * constants::pi);
+  const double M = std::remainder(p_.m1 - theta_.sc(sc) + n_ * (t - p_.t_init), 2.0 * constants::pi);
   // Kepler's equation ψ − e sin ψ = M by Newton (quadratic convergence; e ≈ 0.005 needs 2–3 steps).
   double psi = M + e_ * std::sin(M);
   for (int it = 0; it < 20; ++it) {
@@ -63,7 +67,7 @@ State KeplerianOrbits::kepler_state(int sc, double t) const {
   const Vec3 v = dr_dpsi * psi_d;
   const Vec3 acc = d2r_dpsi2 * (psi_d * psi_d) + dr_dpsi * psi_dd;
   // Rotation about z by λ_k = λ_1 + θ_k.
-  const double lam = p_.lambda1 + theta, cl = std::cos(lam), sl = std::sin(lam);
+  const double cl = cos_lambda_.sc(sc), sl = sin_lambda_.sc(sc);
   auto rot = [cl, sl](const Vec3& u) {
     return Vec3(cl * u.x() - sl * u.y(), sl * u.x() + cl * u.y(), u.z());
   };

@@ -43,6 +43,7 @@ class KeplerianOrbits final : public GeometricLtt {
   KeplerianParameters p_;
   double e_ = 0.0, inc_ = 0.0, n_ = 0.0;
   double cos_i_ = 1.0, sin_i_ = 0.0, sqrt_1me2_ = 1.0;
+  PerSc<double> theta_, cos_lambda_, sin_lambda_;  // θ_k and the rotation λ_k = λ_1 + θ_k
 };
 
 }  // namespace ttlsim::orbits

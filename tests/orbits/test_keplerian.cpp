@@ -77,7 +77,8 @@ TEST(Keplerian, LttSolvesTheLightCone) {
       const double mid = 0.5 * (lo + hi);
       (g(mid) < 0.0 ? lo : hi) = mid;
     }
-    EXPECT_NEAR(o.ltt(m, t), 0.5 * (lo + hi), 2e-14) << "link " << name(m);
+    // Both evaluate |x_i − x_j| of heliocentric positions rounded to ulp(1 au) ≈ 3e-5 m ≈ 1e-13 s.
+    EXPECT_NEAR(o.ltt(m, t), 0.5 * (lo + hi), 5e-13) << "link " << name(m);
   }
 }
 
@@ -142,11 +143,12 @@ TEST(Keplerian, PointingAndFrameRates) {
 
 TEST(Keplerian, GridEvaluationEqualsScalarCalls) {
   const KeplerianOrbits o;
-  const TimeGrid g{1000.0, 0.0625, 2000};
+  const TimeGrid g{1000.0, 0.0625, 16 * 7200};  // two hours at 16 Hz: the iteration converges everywhere
   const LinkSeries s = o.link_series(g);
   for (Mosa m : all_mosas)
-    for (std::size_t k : {std::size_t{0}, std::size_t{1}, std::size_t{777}, std::size_t{1999}}) {
-      EXPECT_NEAR(s.ltt[m][k], o.ltt(m, g.time(k)), 1e-14);
+    for (std::size_t k : {std::size_t{0}, std::size_t{1}, std::size_t{7777}, g.size - 1}) {
+      // Warm and cold starts end on iterates that agree to the positions' rounding (~1e-13 s).
+      EXPECT_NEAR(s.ltt[m][k], o.ltt(m, g.time(k)), 5e-13);
       EXPECT_NEAR(s.ltt_rate[m][k], o.ltt_rate(m, g.time(k)), 1e-18);
     }
   const auto phi = o.breathing_angles(g);
