@@ -10,34 +10,28 @@ Loop::Loop(const LoopConfig& cfg)
       input_matrix_(cfg.input_matrix),
       output_matrix_(cfg.output_matrix),
       noise_matrix_(cfg.noise_matrix),
-      controller_(cfg.controller),
-      actuation_(cfg.actuation),
-      error_(cfg.input_matrix.rows()),
-      command_(cfg.controller.n_outputs()),
-      actuated_(cfg.actuation.n_outputs()),
+      in_(cfg.input_matrix.cols() + cfg.input_matrix.rows()),
       zero_guidance_(Eigen::VectorXd::Zero(cfg.input_matrix.rows())) {
-  controller_.reset();
-  actuation_.reset();
+  Eigen::MatrixXd error(n_axes(), n_raw() + n_axes());  // e = guidance − input_matrix·raw
+  error << -input_matrix_, Eigen::MatrixXd::Identity(n_axes(), n_axes());
+  combined_ = series(series(StateSpace::gain(error), cfg.controller),
+                     series(cfg.actuation, StateSpace::gain(output_matrix_)));
 }
 
 void Loop::step(const Eigen::Ref<const Eigen::VectorXd>& raw,
                 const Eigen::Ref<const Eigen::VectorXd>& guidance, Eigen::Ref<Eigen::VectorXd> output) {
   if (raw.size() != n_raw() || guidance.size() != n_axes() || output.size() != n_outputs())
     throw std::invalid_argument(std::string("Loop ") + loop_name(id_) + ": wrong vector sizes");
-  error_.noalias() = guidance - input_matrix_ * raw;
-  controller_.step(error_, command_);
-  actuation_.step(command_, actuated_);
-  output.noalias() = output_matrix_ * actuated_;
+  in_.head(n_raw()) = raw;
+  in_.tail(n_axes()) = guidance;
+  combined_.step(in_, output);
 }
 
 void Loop::step(const Eigen::Ref<const Eigen::VectorXd>& raw, Eigen::Ref<Eigen::VectorXd> output) {
   step(raw, zero_guidance_, output);
 }
 
-void Loop::reset() {
-  controller_.reset();
-  actuation_.reset();
-}
+void Loop::reset() { combined_.reset(); }
 
 Dfacs::Dfacs(const DfacsConfig& cfg)
     : attitude(cfg.loop(LoopId::attitude)),

@@ -30,14 +30,15 @@ class Loop {
   void step(const Eigen::Ref<const Eigen::VectorXd>& raw, Eigen::Ref<Eigen::VectorXd> output);
 
   void reset();
-  const StateSpace& controller() const { return controller_; }
-  const StateSpace& actuation() const { return actuation_; }
+  // input_matrix, controller, actuation and output_matrix in series, input (raw, guidance): the
+  // block that step() advances (its state = controller states, then actuation states).
+  const StateSpace& block() const { return combined_; }
 
  private:
   LoopId id_;
   Eigen::MatrixXd input_matrix_, output_matrix_, noise_matrix_;
-  StateSpace controller_, actuation_;
-  Eigen::VectorXd error_, command_, actuated_, zero_guidance_;
+  StateSpace combined_;
+  Eigen::VectorXd in_, zero_guidance_;
 };
 
 // The four loops of one spacecraft.

@@ -19,7 +19,10 @@ StateSpace::StateSpace(Eigen::MatrixXd A, Eigen::MatrixXd B, Eigen::MatrixXd C, 
     throw std::invalid_argument("StateSpace: inconsistent shapes A " + shape(A_) + ", B " + shape(B_) +
                                 ", C " + shape(C_) + ", D " + shape(D_));
   x_ = Eigen::VectorXd::Zero(n);
-  xn_ = Eigen::VectorXd::Zero(n);
+  S_.resize(n + D_.rows(), n + D_.cols());
+  S_ << A_, B_, C_, D_;
+  xu_ = Eigen::VectorXd::Zero(n + D_.cols());
+  r_ = Eigen::VectorXd::Zero(n + D_.rows());
 }
 
 StateSpace StateSpace::gain(const Eigen::MatrixXd& D) {
@@ -49,12 +52,12 @@ void StateSpace::step(const Eigen::Ref<const Eigen::VectorXd>& u, Eigen::Ref<Eig
     throw std::invalid_argument("StateSpace::step: input " + std::to_string(u.size()) + "/" +
                                 std::to_string(n_inputs()) + ", output " + std::to_string(y.size()) + "/" +
                                 std::to_string(n_outputs()));
-  y.noalias() = D_ * u;
-  if (n_states() == 0) return;
-  y.noalias() += C_ * x_;
-  xn_.noalias() = A_ * x_;
-  xn_.noalias() += B_ * u;
-  x_.swap(xn_);
+  const Eigen::Index n = n_states();
+  xu_.head(n) = x_;
+  xu_.tail(u.size()) = u;
+  r_.noalias() = S_ * xu_;
+  x_ = r_.head(n);
+  y = r_.tail(y.size());
 }
 
 Eigen::MatrixXcd StateSpace::response(std::complex<double> z) const {

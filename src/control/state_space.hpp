@@ -42,7 +42,8 @@ class StateSpace {
 
  private:
   Eigen::MatrixXd A_, B_, C_, D_;
-  Eigen::VectorXd x_, xn_;
+  Eigen::MatrixXd S_;           // [[A, B], [C, D]]: one product per step
+  Eigen::VectorXd x_, xu_, r_;  // state, stacked (x, u), stacked (x_next, y)
 };
 
 // y = second(first(u)).

@@ -127,3 +127,26 @@ TEST(DfacsConfig, UnknownKeysAndNoiseNamesAreRejected) {
   EXPECT_THROW(load_dfacs("no/such/file.toml"), ttlsim::InputError);
   EXPECT_NE(error_of("[spacecraft]\nmass = 1.0\n").find("[dfacs] missing table"), std::string::npos);
 }
+
+TEST(DfacsConfig, LoopEqualsItsBlocksSteppedOneByOne) {
+  // Loop folds input_matrix, controller, actuation and output_matrix into one block; stepping the
+  // configured blocks one by one must give the same outputs (to rounding).
+  const DfacsConfig cfg = load_dfacs(ttlsim::testing::source_dir() / "params/lisa.toml");
+  for (LoopId id : all_loops) {
+    const LoopConfig& l = cfg.loop(id);
+    Loop loop(l);
+    StateSpace k = l.controller, a = l.actuation;
+    Eigen::VectorXd out(l.output_matrix.rows());
+    double worst = 0.0;
+    for (int n = 0; n < 3000; ++n) {
+      Eigen::VectorXd raw(l.input_matrix.cols()), g(l.n_axes());
+      for (Eigen::Index i = 0; i < raw.size(); ++i) raw(i) = 1e-9 * std::sin(0.013 * n * (i + 1) + i);
+      for (Eigen::Index i = 0; i < g.size(); ++i) g(i) = 1e-9 * std::cos(0.007 * n * (i + 2));
+      loop.step(raw, g, out);
+      const Eigen::VectorXd want = l.output_matrix * a.step(k.step(g - l.input_matrix * raw));
+      worst =
+          std::max(worst, (out - want).cwiseAbs().maxCoeff() / std::max(want.cwiseAbs().maxCoeff(), 1e-300));
+    }
+    EXPECT_LT(worst, 1e-9) << loop_name(id);
+  }
+}
