@@ -1,0 +1,103 @@
+#include "inference/filtering.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "core/error.hpp"
+#include "dsp/sos_filter.hpp"
+
+namespace ttlsim::inference {
+
+namespace {
+std::string seconds(double t) { return std::to_string(t) + " s"; }
+}  // namespace
+
+Segment plan_segment(const FilterSpec& spec, std::size_t n, double fs, double t_start, dsp::ValidRange valid) {
+  if (!(fs > 0.0)) throw InputError("filter: sampling frequency must be > 0");
+  if (!(spec.margin >= 0.0) || !std::isfinite(spec.margin))
+    throw InputError("filter.margin: must be finite and >= 0 s, got " + seconds(spec.margin));
+  valid = dsp::intersect(valid, {0, n});
+  const auto m = static_cast<std::size_t>(std::ceil(spec.margin * fs - 1e-9));
+  Segment s;
+  if (!spec.window) {
+    if (valid.size() <= 2 * m)
+      throw InputError("filter.margin: " + seconds(spec.margin) + " at both ends leaves no data of the " +
+                       seconds(double(valid.size()) / fs) + " valid");
+    s = {valid.first, valid.last, valid.first + m, valid.last - m};
+  } else {
+    const FitWindow w = *spec.window;
+    const double v0 = t_start + double(valid.first) / fs, v1 = t_start + double(valid.last - 1) / fs;
+    const std::string allowed = "allowed: t0 - margin >= " + seconds(v0) + " and t1 + margin <= " + seconds(v1) +
+                                " (valid data), t0 < t1";
+    if (!std::isfinite(w.t0) || !std::isfinite(w.t1) || !(w.t0 < w.t1))
+      throw InputError("fit window [" + seconds(w.t0) + ", " + seconds(w.t1) + "]: " + allowed);
+    const double k0 = std::ceil((w.t0 - t_start) * fs - 1e-9), k1 = std::floor((w.t1 - t_start) * fs + 1e-9);
+    if (k0 < double(m) + double(valid.first) || k1 + 1.0 + double(m) > double(valid.last) || k1 < k0)
+      throw InputError("fit window [" + seconds(w.t0) + ", " + seconds(w.t1) + "] with margin " +
+                       seconds(spec.margin) + " is outside the data: " + allowed);
+    const auto f0 = static_cast<std::size_t>(k0), f1 = static_cast<std::size_t>(k1) + 1;
+    s = {f0 - m, f1 + m, f0, f1};
+  }
+  return s;
+}
+
+void Filter::apply(std::span<const double> x, const Segment& s, std::span<double> out) const {
+  if (s.filter_last > x.size() || s.fit_first < s.filter_first || s.fit_last > s.filter_last ||
+      out.size() != s.fit_size())
+    throw InputError("filter: segment outside the series of " + std::to_string(x.size()) + " samples");
+  const std::span<const double> seg = x.subspan(s.filter_first, s.filter_last - s.filter_first);
+  const std::vector<double> y = zero_phase_ ? dsp::sosfiltfilt(sos_, seg) : dsp::sosfilt(sos_, seg);
+  const std::size_t off = s.fit_first - s.filter_first;
+  for (std::size_t k = 0; k < out.size(); ++k) out[k] = y[off + k];
+}
+
+std::vector<double> Filter::apply(std::span<const double> x, const Segment& s) const {
+  std::vector<double> out(s.fit_size());
+  apply(x, s, out);
+  return out;
+}
+
+Filter band_pass(const FilterSpec& spec, double fs) {
+  return Filter(dsp::butterworth(spec.order, dsp::BandType::bandpass, {spec.f_low, spec.f_high}, fs),
+                spec.zero_phase);
+}
+
+Filter low_pass(int order, double f_cut, double fs, bool zero_phase) {
+  return Filter(dsp::butterworth(order, dsp::BandType::lowpass, {f_cut}, fs), zero_phase);
+}
+
+dsp::ValidRange common_valid(std::span<const tdi::Michelson> m) {
+  dsp::ValidRange v = tdi::all_samples;
+  for (const tdi::Michelson& x : m) v = dsp::intersect(v, {x.first_valid, x.last_valid});
+  return v;
+}
+
+namespace {
+void stack_into(const tdi::Michelson& m, const Filter& f, const Segment& s, Basis b, double* out) {
+  const std::size_t n = s.fit_size();
+  if (b == Basis::xyz) {
+    f.apply(m.x, s, {out, n});
+    f.apply(m.y, s, {out + n, n});
+    f.apply(m.z, s, {out + 2 * n, n});
+  } else {
+    const tdi::Orthogonal o = tdi::aet(m);
+    f.apply(o.a, s, {out, n});
+    f.apply(o.e, s, {out + n, n});
+    f.apply(o.t, s, {out + 2 * n, n});
+  }
+}
+}  // namespace
+
+Eigen::VectorXd stack(const tdi::Michelson& m, const Filter& f, const Segment& s, Basis b) {
+  Eigen::VectorXd v(Eigen::Index(3 * s.fit_size()));
+  stack_into(m, f, s, b, v.data());
+  return v;
+}
+
+Eigen::MatrixXd stack_columns(std::span<const tdi::Michelson> cols, const Filter& f, const Segment& s, Basis b) {
+  Eigen::MatrixXd a(Eigen::Index(3 * s.fit_size()), Eigen::Index(cols.size()));
+  for (std::size_t j = 0; j < cols.size(); ++j) stack_into(cols[j], f, s, b, a.col(Eigen::Index(j)).data());
+  return a;
+}
+
+}  // namespace ttlsim::inference
