@@ -73,7 +73,7 @@ Projected LinearModel::project(const Eigen::VectorXd& s) const {
   return p;
 }
 
-std::pair<Eigen::MatrixXd, Eigen::MatrixXd> LinearModel::project(Eigen::MatrixXd x) const {
+std::pair<Eigen::MatrixXd, Eigen::MatrixXd> LinearModel::project_columns(Eigen::MatrixXd x) const {
   const Impl& m = *impl_;
   if (x.rows() != m.rows) throw InputError("inference: matrix rows differ from the regressors'");
   if (!x.allFinite()) throw InputError("inference: matrix has non-finite values");
@@ -126,7 +126,7 @@ Coefficients LinearModel::solve_normal(const Projected& s, double lambda) const 
 ReadoutModel::ReadoutModel(const LinearModel& m, const Eigen::VectorXd& s0, Eigen::MatrixXd a_true)
     : s0_(m.project(s0)) {
   if (a_true.cols() != Eigen::Index(n_coeff)) throw InputError("inference: A_true must have 24 columns");
-  std::tie(q_true_, at_true_) = m.project(std::move(a_true));
+  std::tie(q_true_, at_true_) = m.project_columns(std::move(a_true));
 }
 
 ReadoutModel::ReadoutModel(const LinearModel& m, const Eigen::VectorXd& s) : s0_(m.project(s)) {}

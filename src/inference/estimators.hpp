@@ -49,7 +49,7 @@ class LinearModel {
 
   Projected project(const Eigen::VectorXd& s) const;
   // Q₁ᵀX and AᵀX of the columns of x (3N × m), as 24 × m matrices.
-  std::pair<Eigen::MatrixXd, Eigen::MatrixXd> project(Eigen::MatrixXd x) const;
+  std::pair<Eigen::MatrixXd, Eigen::MatrixXd> project_columns(Eigen::MatrixXd x) const;
 
   // Ĉ(λ) from a projected readout (λ ≥ 0 [Hz²·rad²/m²], InputError otherwise).
   Coefficients solve(const Projected& s, double lambda = 0.0) const;

@@ -146,7 +146,7 @@ double rel_diff(const std::vector<double>& a, const std::vector<double>& b, std:
 // In X alone the Rx21 and Tx21 columns coincide (both are Ḋ12 α̇21 inside η12 + Ḋ12 η21), and so
 // do Rx31 and Tx31 (η13 + Ḋ13 η31); cyclically Rx32/Tx32, Rx12/Tx12 in Y and Rx13/Tx13, Rx23/Tx23
 // in Z. The other channels separate them. Unequal, drifting arms; the two columns differ only by
-// interpolation (one combined chain against Ḋ12 first, then the chain), tiny for band-limited data.
+// interpolation (one combined chain against Ḋ12 first, then the chain): ~1e-15 for band-limited data.
 TEST(Regressors, ColumnCoincidencesOfSingleChannels) {
   const std::size_t n = 6000;
   const tdi::Delays d = test::kepler_like_delays(n);
@@ -170,7 +170,7 @@ TEST(Regressors, ColumnCoincidencesOfSingleChannels) {
           EXPECT_EQ(*std::max_element(ch(rx).begin(), ch(rx).end()), 0.0);
           EXPECT_EQ(*std::max_element(ch(tx).begin(), ch(tx).end()), 0.0);
         } else if (m == same[var][0] || m == same[var][1]) {
-          EXPECT_LE(e, 1e-7) << "channel " << var << " MOSA " << name(m);
+          EXPECT_LE(e, 1e-12) << "channel " << var << " MOSA " << name(m);
           worst_same = std::max(worst_same, e);
         } else {
           least_other = std::min(least_other, e);
