@@ -49,6 +49,13 @@ struct DwsNoise {
 // at this instant (time-varying, from orbits/), plus the readout noise samples.
 DwsReadout dws_readout(const dynamics::PlantState& x, double breathing_angle, const DwsNoise& noise = {});
 
+// Time derivatives (η̇_i^dws, φ̇_i^dws) of the noise-free DWS angles of MOSA `local` from the state's
+// rates (the frequency representation of Methods: Closed-Loop Simulation; the "total MOSA angle
+// rates" of the TTL term): v̇ = T_z(φ_b^±) T_OB (ω_B/O × T_BHi e_x + T_BHi (ω_Hi/B × e_x)), then
+// η̇ = −v̇_z/√(1 − v_z²), φ̇ = (v_x v̇_y − v_y v̇_x)/(v_x² + v_y²). The breathing rate φ̇_b is not
+// included (it enters only multiplied by the jitter angles, ≲ 1e-17 rad/s).
+DwsAngles dws_rates(const dynamics::PlantState& x, std::size_t local, double breathing_angle);
+
 // What the DFACS receives (Methods: Control, Eqs. dws-control-sc-angles): the first-order
 // combinations of the measured DWS angles.
 struct DwsControlInputs {

@@ -116,6 +116,39 @@ TEST(Dws, ReadoutUsesTheStateAndTheTimeVaryingBreathingAngle) {
   EXPECT_NE(dws_readout(x, M_PI / 3.0).mosa[0].eta, dws_readout(x, 1.0648).mosa[0].eta);
 }
 
+TEST(Dws, AnalyticRatesMatchTheDerivativeAlongTheCardanRates) {
+  // Angles up to 0.3 rad so every non-linear term counts: the rate equals the central difference of
+  // the DWS angles moved along α̇ = E(α)⁻¹ω (spacecraft and MOSA), to the difference's O(h²) error.
+  std::mt19937_64 gen(11);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  for (int k = 0; k < 200; ++k) {
+    PlantState x = PlantState::Zero();
+    for (int j : {0, 1, 2, 12, 13, 14, 18, 19, 20}) x(j) = u(gen);
+    for (int j : {3, 4, 5, 15, 16, 17, 21, 22, 23}) x(j) = 1e-3 * u(gen);
+    const double phib = M_PI / 3.0 + 0.1 * u(gen);
+    const double h = 1e-3;
+    auto moved = [&](double s) {
+      PlantState y = x;
+      ttlsim::dynamics::sc_alpha(y) +=
+          s * ttlsim::dynamics::cardan_rates(Vec3(ttlsim::dynamics::sc_alpha(x)),
+                                             Vec3(ttlsim::dynamics::sc_omega(x)));
+      for (std::size_t i = 0; i < 2; ++i)
+        ttlsim::dynamics::mosa_alpha(y, i) +=
+            s * ttlsim::dynamics::cardan_rates(Vec3(ttlsim::dynamics::mosa_alpha(x, i)),
+                                               Vec3(ttlsim::dynamics::mosa_omega(x, i)));
+      return dws_readout(y, phib);
+    };
+    const DwsReadout plus = moved(h), minus = moved(-h);
+    for (std::size_t i = 0; i < 2; ++i) {
+      const DwsAngles r = dws_rates(x, i, phib);
+      const double fd_eta = (plus.mosa[i].eta - minus.mosa[i].eta) / (2 * h);
+      const double fd_phi = (plus.mosa[i].phi - minus.mosa[i].phi) / (2 * h);
+      EXPECT_NEAR(r.eta, fd_eta, 1e-8 * 1e-3) << k;
+      EXPECT_NEAR(r.phi, fd_phi, 1e-8 * 1e-3) << k;
+    }
+  }
+}
+
 TEST(Dws, ControllerCombinationsRecoverTheSpacecraftAnglesAtFirstOrder) {
   // Eqs. (dws-control-sc-angles1–3) at φ_b = π/3, noise-free: Θ + η_2 − η_1, H + (η_1 + η_2)/√3,
   // Φ + (φ_1 + φ_2)/2 and φ_1 − φ_2, to second order in the ~1e-8 rad angles.
