@@ -23,7 +23,7 @@ struct Range {
 };
 
 struct YearRanges {
-  Range arm, angle_deg, arm_rate, ltt, ltt_asym, omega;
+  Range arm, angle_deg, arm_rate, ltt, ltt_asym, ltt_rate, omega, omega_dot;
 };
 
 // Arm lengths, breathing angles, |L̇|, τ and τ_ij − τ_ji on n samples of [t0, t1]; prints them.
@@ -37,6 +37,7 @@ inline YearRanges measure(const Orbits& o, double t0, double t1, int n, const ch
       r.arm.add(dx.norm());
       r.arm_rate.add(std::abs(dx.dot(dv) / dx.norm()));
       r.ltt.add(o.ltt(m, t));
+      r.ltt_rate.add(std::abs(o.ltt_rate(m, t)));
       if (is_left(m)) r.ltt_asym.add(o.ltt(m, t) - o.ltt(distant(m), t));
     }
     for (int i = 1; i <= 3; ++i) {
@@ -44,6 +45,7 @@ inline YearRanges measure(const Orbits& o, double t0, double t1, int n, const ch
       const Vec3 b = (o.position((i + 1) % 3 + 1, t) - o.position(i, t)).normalized();
       r.angle_deg.add(std::acos(a.dot(b)) * 180.0 / constants::pi);
       r.omega.add(o.omega_OJ(i, t).norm());
+      r.omega_dot.add(o.omega_dot_OJ(i, t).norm());
     }
   }
   std::cout.precision(6);
@@ -52,7 +54,9 @@ inline YearRanges measure(const Orbits& o, double t0, double t1, int n, const ch
             << 100 * (r.arm.hi / constants::arm_length - 1) << " %), breathing angles " << r.angle_deg.lo
             << " … " << r.angle_deg.hi << " deg, |dL/dt| ≤ " << r.arm_rate.hi << " m/s, tau " << r.ltt.lo
             << " … " << r.ltt.hi << " s, tau_ij - tau_ji " << r.ltt_asym.lo << " … " << r.ltt_asym.hi
-            << " s (left links), |omega_OJ| " << r.omega.lo << " … " << r.omega.hi << " rad/s\n";
+            << " s (left links), |omega_OJ| " << r.omega.lo << " … " << r.omega.hi << " rad/s, max |dtau/dt| "
+            << r.ltt_rate.hi << ", |omega_dot_OJ| " << r.omega_dot.lo << " … " << r.omega_dot.hi
+            << " rad/s^2\n";
   return r;
 }
 

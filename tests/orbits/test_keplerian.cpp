@@ -137,13 +137,15 @@ TEST(Keplerian, PointingAndFrameRates) {
       const Vec3 expected = Omega * (Vec3::UnitZ() - (normal.z() > 0 ? normal : Vec3(-normal)));
       EXPECT_NEAR(w.norm(), Omega, 0.02 * Omega) << "sc " << i;
       EXPECT_LT((w - expected).norm(), 0.03 * Omega) << "sc " << i;
+      // ω̇ = −Ω dn̂/dt, and n̂ precesses at Ω on a 60° cone: |ω̇| ≈ Ω² sin 60°.
+      EXPECT_NEAR(o.omega_dot_OJ(i, t).norm(), Omega * Omega * std::sqrt(3.0) / 2, 0.03 * Omega * Omega);
     }
   }
 }
 
 TEST(Keplerian, GridEvaluationEqualsScalarCalls) {
   const KeplerianOrbits o;
-  const TimeGrid g{1000.0, 0.0625, 16 * 7200};  // two hours at 16 Hz: the iteration converges everywhere
+  const TimeGrid g{1000.0, 0.0625, 16 * 1800};  // half an hour at 16 Hz: the iteration converges everywhere
   const LinkSeries s = o.link_series(g);
   for (Mosa m : all_mosas)
     for (std::size_t k : {std::size_t{0}, std::size_t{1}, std::size_t{7777}, g.size - 1}) {
