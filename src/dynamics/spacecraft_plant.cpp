@@ -1,5 +1,9 @@
 #include "dynamics/spacecraft_plant.hpp"
 
+#include <cmath>
+#include <sstream>
+
+#include "core/error.hpp"
 #include "dynamics/rkf45.hpp"
 
 namespace ttlsim::dynamics {
@@ -20,6 +24,23 @@ void SpacecraftPlant::step(const ActuationInput& act, const OrbitInput& orbit) {
                     dt_);
   }
   ++k_;
+  check_state();
+}
+
+void SpacecraftPlant::check_state() const {
+  // Cardan ZYX is singular at H = ±π/2; the jitter angles are ~nrad, so anything near it means the
+  // loop diverged (or the initial state was wrong).
+  const double h_max = 1.4;
+  const bool pitch_ok = std::abs(x_(layout::sc_alpha + 1)) < h_max &&
+                        std::abs(x_(layout::mosa_alpha(0) + 1)) < h_max &&
+                        std::abs(x_(layout::mosa_alpha(1) + 1)) < h_max;
+  if (x_.allFinite() && pitch_ok) return;
+  std::ostringstream s;
+  s << "plant state at t = " << time() << " s is "
+    << (x_.allFinite() ? "near gimbal lock (|H| or |eta| >= 1.4 rad)" : "not finite")
+    << ": spacecraft angles " << sc_alpha(x_).transpose() << " rad, MOSA angles "
+    << mosa_alpha(x_, 0).transpose() << " / " << mosa_alpha(x_, 1).transpose() << " rad";
+  throw NumericalError(s.str());
 }
 
 void SpacecraftPlant::reset(const PlantState& x, double t0) {

@@ -18,7 +18,8 @@ class SpacecraftPlant {
                            Integrator integrator = Integrator::rkf45,
                            double dt = 1.0 / constants::fs_physics);
 
-  // Advances the state by one step from time() to time() + dt.
+  // Advances the state by one step from time() to time() + dt. Throws NumericalError when the new
+  // state is not finite or a pitch angle (H, η_i) reaches 1.4 rad (Cardan singularity at π/2).
   void step(const ActuationInput& act, const OrbitInput& orbit);
 
   // Sets the state at time t0 + 0 steps (the step counter restarts).
@@ -31,6 +32,8 @@ class SpacecraftPlant {
   const SpacecraftDynamics& dynamics() const { return model_; }
 
  private:
+  void check_state() const;
+
   SpacecraftDynamics model_;
   Integrator integrator_;
   double dt_;

@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "core/error.hpp"
 #include "dynamics/spacecraft_plant.hpp"
 
 namespace {
@@ -172,6 +173,15 @@ TEST(Attitude, OrbitalFrameRotationAloneLeavesAnInertiallyFixedBodyAtRest) {
   for (int k = 0; k < 16 * 3600; ++k) plant.step({}, o);
   EXPECT_NEAR(sc_alpha(plant.state())(2), -rate * plant.time(), 1e-12 * rate * plant.time());
   EXPECT_LE(sc_omega(plant.state()).head<2>().norm(), 1e-25);
+}
+
+TEST(Attitude, DivergenceTowardsGimbalLockIsANumericalError) {
+  SpacecraftPlant plant(plant_with_inertia(Eigen::Vector3d(1800.0, 1900.0, 2600.0).asDiagonal()));
+  PlantState x = PlantState::Zero();
+  sc_omega(x) = Vec3(0.0, 0.5, 0.0);  // pitching at 0.5 rad/s reaches H = 1.4 rad within 3 s
+  plant.reset(x);
+  EXPECT_THROW(for (int k = 0; k < 16 * 10; ++k) plant.step({}, {}), ttlsim::NumericalError);
+  EXPECT_LT(plant.time(), 3.0);
 }
 
 }  // namespace
