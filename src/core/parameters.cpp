@@ -116,6 +116,8 @@ class Section {
 
 Parameters load_parameters(const std::filesystem::path& path) {
   const std::string file = path.string();
+  if (!std::filesystem::is_regular_file(path))
+    throw InputError(file + ": parameter file not found (or not a regular file)");
   toml::table root;
   try {
     root = toml::parse_file(file);

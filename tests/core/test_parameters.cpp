@@ -136,6 +136,26 @@ TEST(Parameters, ZeroNoiseIsAllowed) {
   EXPECT_EQ(p.sensing.dws_eta, 0.0);
 }
 
+TEST(Parameters, MissingFileIsNamed) {
+  const auto p = std::filesystem::temp_directory_path() / "ttlsim_test_parameters_does_not_exist.toml";
+  try {
+    ttlsim::load_parameters(p);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(p.string()), std::string::npos) << e.what();
+  }
+}
+
+TEST(Parameters, IntegersAreNumbers) {
+  const auto p = ttlsim::load_parameters(write_temp("integer", edited(R"(mass = 2000\.0)", "mass = 2000")));
+  EXPECT_EQ(p.plant.spacecraft.mass, 2000.0);
+}
+
+TEST(Parameters, BooleanIsNotANumber) {
+  const std::string msg = error_of("boolean", edited(R"(grs_x = 1\.8e-9)", "grs_x = true"));
+  EXPECT_NE(msg.find("'noise.sensing.grs_x'"), std::string::npos) << msg;
+}
+
 TEST(Parameters, WrongTypeIsNamed) {
   const std::string msg = error_of("wrong_type", edited(R"(side = 0\.046)", "side = \"46 mm\""));
   EXPECT_NE(msg.find("'test_mass.side'"), std::string::npos) << msg;
