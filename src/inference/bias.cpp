@@ -13,8 +13,8 @@ AcStats autocorrelation_stats(std::span<const double> x, double tau, double fs) 
   const std::size_t n = x.size();
   const double need = 8.0 * tau * fs + dsp::lagrange_order_data + 2.0;
   if (double(n) <= 2.0 * need)
-    throw InputError("bias: series of " + std::to_string(n) + " samples is too short for lags up to 8 tau = " +
-                     std::to_string(8.0 * tau) + " s");
+    throw InputError("bias: series of " + std::to_string(n) +
+                     " samples is too short for lags up to 8 tau = " + std::to_string(8.0 * tau) + " s");
   double mean = 0.0;
   for (double v : x) mean += v;
   mean /= double(n);
@@ -73,7 +73,8 @@ Coefficients predicted_bias(const BiasK& k, const Coefficients& c) {
       const Mosa ik = adjacent(ij);
       const double rj = c[coeff_index(Side::rx, a, ij)], rk = c[coeff_index(Side::rx, a, ik)];
       const double tj = c[coeff_index(Side::tx, a, ij)], tk = c[coeff_index(Side::tx, a, ik)];
-      const double s1 = rj + rk - tj - tk, s2 = rj - rk - tj + tk, s3 = rj + rk + tj + tk, s4 = rj - rk + tj - tk;
+      const double s1 = rj + rk - tj - tk, s2 = rj - rk - tj + tk, s3 = rj + rk + tj + tk,
+                   s4 = rj - rk + tj - tk;
       b[coeff_index(Side::rx, a, ij)] = kk[0] * s1 + kk[1] * s2 + kk[2] * s3 + kk[3] * s4;
       b[coeff_index(Side::tx, a, ij)] = -kk[0] * s1 - kk[1] * s2 + kk[2] * s3 + kk[3] * s4;
     }
@@ -95,7 +96,7 @@ AcStats pooled_filtered(const Container& series, const Filter& f, const Segment&
 }  // namespace
 
 JitterStats jitter_stats(const JitterSeries& j, const Filter& f, const Segment& s, double tau, double fs) {
-  return {pooled_filtered(j.theta, f, s, tau, fs), pooled_filtered(j.h, f, s, tau, fs),
+  return {pooled_filtered(j.theta, f, s, tau, fs),  pooled_filtered(j.h, f, s, tau, fs),
           pooled_filtered(j.phi_sc, f, s, tau, fs), pooled_filtered(j.eta, f, s, tau, fs),
           pooled_filtered(j.phi, f, s, tau, fs),    pooled_filtered(j.n_eta, f, s, tau, fs),
           pooled_filtered(j.n_phi, f, s, tau, fs)};

@@ -18,7 +18,7 @@
 namespace ttlsim::inference {
 
 struct AcStats {
-  double var = 0.0;                            // σ² (mean removed, N − 1 normalisation)
+  double var = 0.0;                                       // σ² (mean removed, N − 1 normalisation)
   double rho2 = 0.0, rho4 = 0.0, rho6 = 0.0, rho8 = 0.0;  // ρ at 2τ, 4τ, 6τ, 8τ
 };
 

@@ -28,7 +28,8 @@ Coefficients equal_coefficients(double level) {
 }
 
 Coefficients random_coefficients(double a, NoiseKey key, std::string_view variant) {
-  if (!(a >= 0.0) || !std::isfinite(a)) throw InputError("ttl.level (random amplitude): must be finite and >= 0");
+  if (!(a >= 0.0) || !std::isfinite(a))
+    throw InputError("ttl.level (random amplitude): must be finite and >= 0");
   NoiseStream s(key, "analysis/ttl-coefficients/" + std::string(variant));
   Coefficients c;
   for (double& v : c) v = a * (2.0 * s.uniform() - 1.0);
@@ -40,7 +41,8 @@ Coefficients explicit_coefficients(std::span<const double> values) {
     throw InputError("ttl.coefficients: expected 24 values, got " + std::to_string(values.size()));
   Coefficients c;
   for (std::size_t k = 0; k < n_coeff; ++k) {
-    if (!std::isfinite(values[k])) throw InputError("ttl.coefficients[" + std::to_string(k) + "]: not finite");
+    if (!std::isfinite(values[k]))
+      throw InputError("ttl.coefficients[" + std::to_string(k) + "]: not finite");
     c[k] = values[k];
   }
   return c;

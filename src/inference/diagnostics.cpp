@@ -33,17 +33,19 @@ double sigma_inst(const Eigen::VectorXd& s0) {
 }
 
 Coefficients error_estimate(const LinearModel& m, double sigma, double a_heur) {
-  if (!(sigma >= 0.0) || !(a_heur >= 0.0)) throw InputError("error estimate: sigma_inst and A_heur must be >= 0");
+  if (!(sigma >= 0.0) || !(a_heur >= 0.0))
+    throw InputError("error estimate: sigma_inst and A_heur must be >= 0");
   // diag((AᵀA)⁻¹) from an LDLT of the Gram matrix (a diagnostic: accuracy of cond(A)²·ε suffices).
   const Eigen::Index n = Eigen::Index(n_coeff);
   const Eigen::MatrixXd inv = m.gram().ldlt().solve(Eigen::MatrixXd::Identity(n, n));
   Coefficients e;
-  for (std::size_t k = 0; k < n_coeff; ++k) e[k] = a_heur * sigma * std::sqrt(std::max(inv(Eigen::Index(k), Eigen::Index(k)), 0.0));
+  for (std::size_t k = 0; k < n_coeff; ++k)
+    e[k] = a_heur * sigma * std::sqrt(std::max(inv(Eigen::Index(k), Eigen::Index(k)), 0.0));
   return e;
 }
 
-Eigen::MatrixXd dws_correlation(const PerMosa<std::vector<double>>& eta, const PerMosa<std::vector<double>>& phi,
-                                const Filter& f, const Segment& s) {
+Eigen::MatrixXd dws_correlation(const PerMosa<std::vector<double>>& eta,
+                                const PerMosa<std::vector<double>>& phi, const Filter& f, const Segment& s) {
   const Eigen::Index n = Eigen::Index(s.fit_size());
   Eigen::MatrixXd x(n, 12);
   for (std::size_t k = 0; k < n_mosa; ++k) {
@@ -54,13 +56,16 @@ Eigen::MatrixXd dws_correlation(const PerMosa<std::vector<double>>& eta, const P
   const Eigen::MatrixXd cov = x.transpose() * x;
   const Eigen::VectorXd sd = cov.diagonal().cwiseSqrt();
   for (Eigen::Index j = 0; j < 12; ++j)
-    if (!(sd(j) > 0.0)) throw InputError("dws_correlation: channel " + std::to_string(j) + " is constant after filtering");
+    if (!(sd(j) > 0.0))
+      throw InputError("dws_correlation: channel " + std::to_string(j) + " is constant after filtering");
   return sd.cwiseInverse().asDiagonal() * cov * sd.cwiseInverse().asDiagonal();
 }
 
-SubtractionResidual::SubtractionResidual(std::span<const tdi::Michelson> cols, const Filter& f, const Segment& s)
+SubtractionResidual::SubtractionResidual(std::span<const tdi::Michelson> cols, const Filter& f,
+                                         const Segment& s)
     : a_lp_(stack_columns(cols, f, s)) {
-  if (a_lp_.cols() != Eigen::Index(n_coeff)) throw InputError("subtraction residual: needs the 24 regressor columns");
+  if (a_lp_.cols() != Eigen::Index(n_coeff))
+    throw InputError("subtraction residual: needs the 24 regressor columns");
   gram_ = gram_of(a_lp_);
 }
 

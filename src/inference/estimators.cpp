@@ -36,7 +36,8 @@ LinearModel::LinearModel(const Eigen::MatrixXd& a) : impl_(std::make_unique<Impl
   m.rows = a.rows();
   m.d = a.colwise().norm().transpose();
   for (Eigen::Index j = 0; j < n; ++j)
-    if (!(m.d(j) > 0.0)) throw InputError("inference: regressor column " + coeff_name(std::size_t(j)) + " is zero");
+    if (!(m.d(j) > 0.0))
+      throw InputError("inference: regressor column " + coeff_name(std::size_t(j)) + " is zero");
   m.gram = gram_of(a);
   m.qr.compute(a * m.d.cwiseInverse().asDiagonal());
   m.r = m.qr.matrixR().topLeftCorner(n, n).triangularView<Eigen::Upper>();
@@ -86,7 +87,8 @@ std::pair<Eigen::MatrixXd, Eigen::MatrixXd> LinearModel::project_columns(Eigen::
 namespace {
 void check_lambda(double lambda) {
   if (!(lambda >= 0.0) || !std::isfinite(lambda))
-    throw InputError("inference: lambda must be finite and >= 0 Hz^2 rad^2/m^2, got " + std::to_string(lambda));
+    throw InputError("inference: lambda must be finite and >= 0 Hz^2 rad^2/m^2, got " +
+                     std::to_string(lambda));
 }
 Coefficients to_coefficients(const Eigen::VectorXd& v) {
   Coefficients c;

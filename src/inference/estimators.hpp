@@ -11,10 +11,9 @@
 //   λ > 0: min ‖q − R Pᵀ y‖² + 3Nλ‖D⁻¹y‖², y = D c, by QR of the 48 × 24 stacked system.
 // Both are 24-dimensional, so many coefficient sets, λ values and estimators cost microseconds
 // once the readout model S(C) = S_0 + A_true·C is projected (ReadoutModel).
+#include <Eigen/Dense>
 #include <cstddef>
 #include <memory>
-
-#include <Eigen/Dense>
 
 #include "inference/coefficients.hpp"
 
@@ -41,11 +40,11 @@ class LinearModel {
   LinearModel(LinearModel&&) noexcept;
   LinearModel& operator=(LinearModel&&) noexcept;
 
-  std::size_t rows() const;                  // 3N
-  const Eigen::MatrixXd& gram() const;       // AᵀA
-  double condition() const;                  // 2-norm condition number of A
-  double condition_equilibrated() const;     // of A·D⁻¹ (what the QR solve works with)
-  Eigen::Index rank() const;                 // numerical rank found by the pivoted QR
+  std::size_t rows() const;               // 3N
+  const Eigen::MatrixXd& gram() const;    // AᵀA
+  double condition() const;               // 2-norm condition number of A
+  double condition_equilibrated() const;  // of A·D⁻¹ (what the QR solve works with)
+  Eigen::Index rank() const;              // numerical rank found by the pivoted QR
 
   Projected project(const Eigen::VectorXd& s) const;
   // Q₁ᵀX and AᵀX of the columns of x (3N × m), as 24 × m matrices.

@@ -12,7 +12,8 @@ namespace {
 std::string seconds(double t) { return std::to_string(t) + " s"; }
 }  // namespace
 
-Segment plan_segment(const FilterSpec& spec, std::size_t n, double fs, double t_start, dsp::ValidRange valid) {
+Segment plan_segment(const FilterSpec& spec, std::size_t n, double fs, double t_start,
+                     dsp::ValidRange valid) {
   if (!(fs > 0.0)) throw InputError("filter: sampling frequency must be > 0");
   if (!(spec.margin >= 0.0) || !std::isfinite(spec.margin))
     throw InputError("filter.margin: must be finite and >= 0 s, got " + seconds(spec.margin));
@@ -27,8 +28,8 @@ Segment plan_segment(const FilterSpec& spec, std::size_t n, double fs, double t_
   } else {
     const FitWindow w = *spec.window;
     const double v0 = t_start + double(valid.first) / fs, v1 = t_start + double(valid.last - 1) / fs;
-    const std::string allowed = "allowed: t0 - margin >= " + seconds(v0) + " and t1 + margin <= " + seconds(v1) +
-                                " (valid data), t0 < t1";
+    const std::string allowed = "allowed: t0 - margin >= " + seconds(v0) +
+                                " and t1 + margin <= " + seconds(v1) + " (valid data), t0 < t1";
     if (!std::isfinite(w.t0) || !std::isfinite(w.t1) || !(w.t0 < w.t1))
       throw InputError("fit window [" + seconds(w.t0) + ", " + seconds(w.t1) + "]: " + allowed);
     const double k0 = std::ceil((w.t0 - t_start) * fs - 1e-9), k1 = std::floor((w.t1 - t_start) * fs + 1e-9);
@@ -94,7 +95,8 @@ Eigen::VectorXd stack(const tdi::Michelson& m, const Filter& f, const Segment& s
   return v;
 }
 
-Eigen::MatrixXd stack_columns(std::span<const tdi::Michelson> cols, const Filter& f, const Segment& s, Basis b) {
+Eigen::MatrixXd stack_columns(std::span<const tdi::Michelson> cols, const Filter& f, const Segment& s,
+                              Basis b) {
   Eigen::MatrixXd a(Eigen::Index(3 * s.fit_size()), Eigen::Index(cols.size()));
   for (std::size_t j = 0; j < cols.size(); ++j) stack_into(cols[j], f, s, b, a.col(Eigen::Index(j)).data());
   return a;

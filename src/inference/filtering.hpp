@@ -3,12 +3,11 @@
 // 15–70 mHz, applied to the readout and to every regressor column alike; the ringing at both ends
 // is cropped (1000 s, 750 s with maneuvers). With an explicit fit window [t0, t1] (output time)
 // the segment [t0 − margin, t1 + margin] is filtered and then cropped to [t0, t1].
+#include <Eigen/Dense>
 #include <cstddef>
 #include <optional>
 #include <span>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "dsp/butterworth.hpp"
 #include "dsp/lagrange.hpp"
@@ -16,8 +15,8 @@
 
 namespace ttlsim::inference {
 
-inline constexpr double margin_default = 1000.0;   // [s] App. B, datasets without maneuvers
-inline constexpr double margin_maneuver = 750.0;   // [s] App. B, datasets with maneuvers
+inline constexpr double margin_default = 1000.0;  // [s] App. B, datasets without maneuvers
+inline constexpr double margin_maneuver = 750.0;  // [s] App. B, datasets with maneuvers
 
 struct FitWindow {
   double t0 = 0.0, t1 = 0.0;  // [s] output time, inclusive
@@ -25,9 +24,9 @@ struct FitWindow {
 
 struct FilterSpec {
   int order = 5;
-  double f_low = 15e-3;    // [Hz]
-  double f_high = 70e-3;   // [Hz]
-  bool zero_phase = true;  // sosfiltfilt (forward-backward); false: one causal pass (sosfilt)
+  double f_low = 15e-3;            // [Hz]
+  double f_high = 70e-3;           // [Hz]
+  bool zero_phase = true;          // sosfiltfilt (forward-backward); false: one causal pass (sosfilt)
   double margin = margin_default;  // [s] cropped at each end of the filtered segment
   std::optional<FitWindow> window;
 };

@@ -43,8 +43,8 @@ inline tdi::Delays constant_delays(double tau, std::size_t n) {
 
 // Gaussian white noise band-limited by a causal order-2 Butterworth band-pass (f_lo–f_hi) and a
 // zero-phase order-8 low-pass at 0.3 Hz (so that fractional delays are exact to ~1e-9), times amp.
-inline std::vector<double> band_limited(std::size_t n, const std::string& name, double amp, std::uint64_t seed = 1,
-                                        double f_lo = 5e-3, double f_hi = 0.2) {
+inline std::vector<double> band_limited(std::size_t n, const std::string& name, double amp,
+                                        std::uint64_t seed = 1, double f_lo = 5e-3, double f_hi = 0.2) {
   NoiseStream s(NoiseKey{seed, 77}, "test/inference/" + name);
   std::vector<double> x(n);
   s.gaussian(x);
@@ -56,7 +56,8 @@ inline std::vector<double> band_limited(std::size_t n, const std::string& name, 
 }
 
 // Twelve independent series (amplitude amp [rad/s]).
-inline AngleRates random_rates(std::size_t n, double amp, std::uint64_t seed = 1, const std::string& tag = "rate") {
+inline AngleRates random_rates(std::size_t n, double amp, std::uint64_t seed = 1,
+                               const std::string& tag = "rate") {
   AngleRates r;
   for (Mosa m : all_mosas) {
     r.eta[m] = band_limited(n, tag + "/eta" + std::string(name(m)), amp, seed);

@@ -25,7 +25,8 @@ Coefficients test_coefficients() {
 
 double max_rel(const Coefficients& a, const Coefficients& b) {
   double num = 0, den = 0;
-  for (std::size_t k = 0; k < n_coeff; ++k) num = std::max(num, std::abs(a[k] - b[k])), den = std::max(den, std::abs(b[k]));
+  for (std::size_t k = 0; k < n_coeff; ++k)
+    num = std::max(num, std::abs(a[k] - b[k])), den = std::max(den, std::abs(b[k]));
   return num / den;
 }
 
@@ -33,7 +34,8 @@ double max_rel(const Coefficients& a, const Coefficients& b) {
 tdi::LinkSeries link_noise(std::size_t n, double amp) {
   tdi::LinkSeries s;
   s.valid = {0, n};
-  for (Mosa m : all_mosas) s.link[m] = test::band_limited(n, "noise/" + std::string(name(m)), amp, 5, 1e-3, 0.5);
+  for (Mosa m : all_mosas)
+    s.link[m] = test::band_limited(n, "noise/" + std::string(name(m)), amp, 5, 1e-3, 0.5);
   return s;
 }
 
@@ -72,7 +74,8 @@ Sim make_setup(std::size_t n, double dws_noise, double link_noise_amp, double ph
   const tdi::LinkSeries noise = link_noise(n, link_noise_amp), ttl = ttl_readout(in_true, st.c);
   const tdi::LinkSeries baked = sum(noise, ttl);
   const tdi::MichelsonTdi tdi(d);
-  const std::vector<tdi::LinkInputs> extra = {tdi::inputs_of(noise), tdi::inputs_of(baked), tdi::inputs_of(ttl)};
+  const std::vector<tdi::LinkInputs> extra = {tdi::inputs_of(noise), tdi::inputs_of(baked),
+                                              tdi::inputs_of(ttl)};
   std::vector<tdi::Michelson> all = tdi_columns(tdi, in_dws, extra);
   std::vector<tdi::Michelson> all_true = tdi_columns(tdi, in_true);
   all_true.insert(all_true.end(), all.begin(), all.end());
@@ -153,7 +156,8 @@ TEST(Estimators, TikhonovLimits) {
   EXPECT_LE(max_rel(m.solve_normal(p, 0.0), ls), 1e-8);
   // A moderate λ: stacked QR against the normal equations (AᵀA + 3NλI)c = AᵀS.
   const double ref = m.gram().trace() / (double(m.rows()) * 24);
-  for (double f : {1e-4, 1e-2, 1.0}) EXPECT_LE(max_rel(m.solve(p, f * ref), m.solve_normal(p, f * ref)), 1e-9) << f;
+  for (double f : {1e-4, 1e-2, 1.0})
+    EXPECT_LE(max_rel(m.solve(p, f * ref), m.solve_normal(p, f * ref)), 1e-9) << f;
   // λ → ∞ drives Ĉ → 0, monotonically in norm.
   double prev = rms(ls);
   for (double f : {1e-2, 1.0, 1e2, 1e6, 1e12}) {
@@ -175,8 +179,8 @@ TEST(Estimators, AetInvariance) {
   const double lam = 1e-3 * xyz.gram().trace() / (double(xyz.rows()) * 24);
   for (double l : {0.0, lam}) {
     const Coefficients cx = xyz.solve(px, l), ca = aet.solve(pa, l);
-    std::cout << "lambda " << l << ": |Ĉ_AET − Ĉ_XYZ|/max = " << max_rel(ca, cx) << ", |Ĉ − C|/max = " << max_rel(cx, st.c)
-              << "\n";
+    std::cout << "lambda " << l << ": |Ĉ_AET − Ĉ_XYZ|/max = " << max_rel(ca, cx)
+              << ", |Ĉ − C|/max = " << max_rel(cx, st.c) << "\n";
     EXPECT_LE(max_rel(ca, cx), 1e-9);
     EXPECT_GT(max_rel(cx, st.c), 1e-4);  // the noise matters, so the invariance is not trivial
   }

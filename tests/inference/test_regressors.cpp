@@ -132,12 +132,14 @@ TEST(TtlReadout, SingleCoefficientInjectionMatchesAnalyticTransfer) {
         }
       }
     }
-    std::cout << "f = " << f << " Hz: max |TDI[S_TTL] − analytic| = " << worst << " Hz (peak " << scale << " Hz)\n";
+    std::cout << "f = " << f << " Hz: max |TDI[S_TTL] − analytic| = " << worst << " Hz (peak " << scale
+              << " Hz)\n";
     EXPECT_LE(worst, 1e-7 * scale);
   }
 }
 
-double rel_diff(const std::vector<double>& a, const std::vector<double>& b, std::size_t first, std::size_t last) {
+double rel_diff(const std::vector<double>& a, const std::vector<double>& b, std::size_t first,
+                std::size_t last) {
   double num = 0, den = 0;
   for (std::size_t k = first; k < last; ++k) num += (a[k] - b[k]) * (a[k] - b[k]), den += a[k] * a[k];
   return std::sqrt(num / den);
@@ -153,19 +155,22 @@ TEST(Regressors, ColumnCoincidencesOfSingleChannels) {
   const RegressorInputs in(test::random_rates(n, 1e-9), d);
   const std::vector<tdi::Michelson> cols = tdi_columns(tdi::MichelsonTdi(d), in);
   ASSERT_EQ(cols.size(), n_coeff);
-  const std::array<std::array<Mosa, 2>, 3> same = {{{Mosa::m21, Mosa::m31}, {Mosa::m32, Mosa::m12}, {Mosa::m13, Mosa::m23}}};
+  const std::array<std::array<Mosa, 2>, 3> same = {
+      {{Mosa::m21, Mosa::m31}, {Mosa::m32, Mosa::m12}, {Mosa::m13, Mosa::m23}}};
   double worst_same = 0, least_other = 1e300;
   for (int var = 0; var < 3; ++var) {
     for (Mosa m : all_mosas) {
       for (Angle a : {Angle::eta, Angle::phi}) {
         const tdi::Michelson& rx = cols[coeff_index(Side::rx, a, m)];
         const tdi::Michelson& tx = cols[coeff_index(Side::tx, a, m)];
-        const std::size_t f = std::max(rx.first_valid, tx.first_valid), l = std::min(rx.last_valid, tx.last_valid);
+        const std::size_t f = std::max(rx.first_valid, tx.first_valid),
+                          l = std::min(rx.last_valid, tx.last_valid);
         auto ch = [var](const tdi::Michelson& x) -> const std::vector<double>& {
           return var == 0 ? x.x : var == 1 ? x.y : x.z;
         };
         const double e = rel_diff(ch(rx), ch(tx), f, l);
-        const bool absent = sc_of(m) != var + 1 && remote_sc_of(m) != var + 1;  // links unused by this channel
+        const bool absent =
+            sc_of(m) != var + 1 && remote_sc_of(m) != var + 1;  // links unused by this channel
         if (absent) {
           EXPECT_EQ(*std::max_element(ch(rx).begin(), ch(rx).end()), 0.0);
           EXPECT_EQ(*std::max_element(ch(tx).begin(), ch(tx).end()), 0.0);
