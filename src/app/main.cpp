@@ -17,7 +17,12 @@ int main(int argc, char** argv) {
   app.add_flag("-v,--verbose", verbosity, "More log output (repeat for debug)");
   app.add_flag("-q,--quiet", quiet, "Only warnings and errors");
   ttlsim::app::register_version(app);
+  ttlsim::app::register_campaign(app);
+  ttlsim::app::register_validate(app);
   ttlsim::app::register_psd(app);
+  ttlsim::app::register_slurm(app);
+  ttlsim::app::register_tdi(app);
+  ttlsim::app::register_instrument(app);
 
   auto logger = spdlog::stderr_color_mt("ttlsim");
   spdlog::set_default_logger(logger);

@@ -38,12 +38,18 @@ std::string format_value(const pipeline::Value& v) {
     std::string operator()(const std::string& s) const { return quote(s); }
     std::string operator()(const std::vector<double>& xs) const {
       std::string out = "[";
-      for (std::size_t i = 0; i < xs.size(); ++i) out += (i ? "," : "") + format_number(xs[i]);
+      for (std::size_t i = 0; i < xs.size(); ++i) {
+        if (i) out += ',';
+        out += format_number(xs[i]);
+      }
       return out + "]";
     }
     std::string operator()(const std::vector<std::string>& xs) const {
       std::string out = "[";
-      for (std::size_t i = 0; i < xs.size(); ++i) out += (i ? "," : "") + quote(xs[i]);
+      for (std::size_t i = 0; i < xs.size(); ++i) {
+        if (i) out += ',';
+        out += quote(xs[i]);
+      }
       return out + "]";
     }
   };

@@ -16,11 +16,11 @@ std::string key_header(const char* tag, std::uint64_t campaign_seed, std::uint64
 }
 }  // namespace
 
-Plan make_plan(const CampaignSpec& spec) {
+Plan make_plan(const CampaignSpec& spec, const std::string* result_version) {
   const TaskPipeline& pipe = spec.task_pipeline();
   Plan plan;
   plan.pipeline = pipe.name();
-  plan.result_version = pipe.result_version();
+  plan.result_version = result_version ? *result_version : pipe.result_version();
   plan.campaign_seed = spec.seed;
   plan.n_seeds = spec.n_seeds;
 

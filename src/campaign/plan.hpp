@@ -59,6 +59,7 @@ struct Plan {
   pipeline::AnalysisSpec analysis_spec(const PlannedTask& task, int attempt) const;
 };
 
-Plan make_plan(const CampaignSpec& spec);
+// result_version: the pipeline's own unless given (tools planning a file written by another build).
+Plan make_plan(const CampaignSpec& spec, const std::string* result_version = nullptr);
 
 }  // namespace ttlsim::campaign

@@ -1,0 +1,166 @@
+// `ttlsim campaign plan|run|status|export|replay|keys` (docs/campaign-spec.md).
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "app/commands.hpp"
+#include "campaign/campaign_spec.hpp"
+#include "campaign/plan.hpp"
+#include "campaign/runner.hpp"
+#include "campaign/tools.hpp"
+#include "core/error.hpp"
+
+namespace ttlsim::app {
+
+namespace {
+
+// Bytes per task row and per scenario row of the results file (results-schema/v1.json):
+// 7 int64 + 181 float64 + ~150 bytes of strings per task, 54 float64 per task and estimator,
+// ~300 bytes + 3 int64 + 584 float64 per scenario and estimator.
+double results_bytes(const campaign::Plan& plan) {
+  const double nt = static_cast<double>(plan.tasks.size()), ns = static_cast<double>(plan.scenarios.size());
+  const double ne = static_cast<double>(plan.estimators.size());
+  return nt * (7 * 8 + 181 * 8 + 150 + ne * 54 * 8) + ns * (300 + 3 * 8 + ne * 584 * 8);
+}
+
+std::string human_bytes(double b) {
+  const char* units[] = {"B", "kB", "MB", "GB", "TB"};
+  int u = 0;
+  while (b >= 1000 && u < 4) {
+    b /= 1000;
+    ++u;
+  }
+  return fmt::format("{:.3g} {}", b, units[u]);
+}
+
+void print_plan(const std::string& path, bool json) {
+  const auto spec = campaign::read_campaign_spec(path);
+  const auto plan = campaign::make_plan(spec);
+  const double file_bytes = results_bytes(plan);
+  // The journal holds the same rows as JSON text: ~2.5× the binary size.
+  const double journal_bytes = 2.5 * file_bytes;
+  if (json) {
+    nlohmann::json j{{"campaign", spec.name},
+                     {"pipeline", plan.pipeline},
+                     {"result_version", plan.result_version},
+                     {"scenarios", plan.scenarios.size()},
+                     {"seeds", plan.n_seeds},
+                     {"tasks", plan.tasks.size()},
+                     {"simulations", plan.simulations.size()},
+                     {"work_units", plan.units.size()},
+                     {"estimators", plan.estimators},
+                     {"cpu_seconds", plan.cpu_seconds},
+                     {"peak_memory_bytes_per_worker", plan.peak_memory_bytes},
+                     {"results_file_bytes", file_bytes},
+                     {"journal_bytes", journal_bytes}};
+    std::cout << j.dump() << "\n";
+    return;
+  }
+  std::cout << "campaign '" << spec.name << "' (" << path << "), pipeline '" << plan.pipeline << "' ("
+            << plan.result_version << ")\n";
+  if (plan.pipeline == "synthetic") std::cout << "  NOTE: 'synthetic' is a test double, not physics\n";
+  std::cout << "  scenarios:            " << plan.scenarios.size() << " × " << plan.n_seeds << " seeds\n";
+  std::cout << "  tasks:                " << plan.tasks.size() << "\n";
+  std::cout << "  distinct simulations: " << plan.simulations.size() << " (work units: " << plan.units.size()
+            << ", one simulate() each)\n";
+  std::cout << "  estimators:           ";
+  for (std::size_t i = 0; i < plan.estimators.size(); ++i) std::cout << (i ? ", " : "") << plan.estimators[i];
+  std::cout << "\n";
+  std::cout << fmt::format("  estimated CPU time:   {:.4g} s (wall ≈ CPU / workers; longest unit {:.3g} s)\n",
+                           plan.cpu_seconds,
+                           plan.units.empty() ? 0.0 : plan.units[plan.schedule_order()[0]].cost_seconds);
+  std::cout << "  peak memory / worker: " << human_bytes(plan.peak_memory_bytes) << "\n";
+  std::cout << "  results file:         " << human_bytes(file_bytes) << " (+ journal "
+            << human_bytes(journal_bytes) << ")\n";
+}
+
+void print_keys(const std::string& pipeline_name) {
+  const auto& p = campaign::find_pipeline(pipeline_name);
+  std::cout << "scenario keys of pipeline '" << p.name() << "' (" << p.result_version() << ")\n";
+  for (const auto& k : p.keys()) {
+    std::cout << "  " << k.path << " [" << (k.axis == pipeline::Axis::simulation ? "simulation" : "analysis")
+              << "]";
+    if (!k.units.empty()) std::cout << " (" << k.units << ")";
+    std::cout << ": " << k.doc;
+    if (!k.choices.empty()) {
+      std::cout << " {";
+      for (std::size_t i = 0; i < k.choices.size(); ++i) std::cout << (i ? ", " : "") << k.choices[i];
+      std::cout << "}";
+    }
+    std::cout << "\n";
+  }
+}
+
+}  // namespace
+
+void register_campaign(CLI::App& app) {
+  auto* cmd = app.add_subcommand("campaign",
+                                 "Monte Carlo campaigns: plan, run (under mpirun), status, export, replay");
+  cmd->require_subcommand(1);
+
+  auto* plan = cmd->add_subcommand(
+      "plan", "Print tasks, distinct simulations, estimated CPU time, memory and file size");
+  static std::string plan_spec;
+  static bool plan_json = false;
+  plan->add_option("SPEC", plan_spec, "Campaign spec (TOML)")->required();
+  plan->add_flag("--json", plan_json, "One JSON object on stdout");
+  plan->callback([] { print_plan(plan_spec, plan_json); });
+
+  auto* run_cmd =
+      cmd->add_subcommand("run", "Run a campaign (one process, or rank 0 + workers under mpirun/srun)");
+  static campaign::RunOptions run_opt;
+  run_cmd->add_option("SPEC", run_opt.spec_path, "Campaign spec (TOML)")->required();
+  run_cmd->add_option("--out", run_opt.out, "Results file (HDF5); journal, lock and logs go beside it")
+      ->required();
+  run_cmd->add_flag("--resume", run_opt.resume,
+                    "Continue (or extend by seeds/grid points) the campaign in --out");
+  run_cmd->add_flag("--force-new-version", run_opt.force_new_version,
+                    "With --resume: accept a changed spec or code version (recorded in the file's history)");
+  run_cmd->callback([] { campaign::run_campaign_process(run_opt); });
+
+  auto* status =
+      cmd->add_subcommand("status", "Progress of a campaign from its journal (also while it runs)");
+  static std::string status_file;
+  static bool status_json = false;
+  status->add_option("RESULTS", status_file, "Results file given to --out")->required();
+  status->add_flag("--json", status_json, "One JSON object on stdout");
+  status->callback([] { campaign::print_status(status_file, status_json, std::cout); });
+
+  auto* exp = cmd->add_subcommand("export", "Export per-task results as CSV");
+  static std::string export_file, export_out;
+  static bool export_csv = false;
+  exp->add_option("RESULTS", export_file, "Results file")->required();
+  exp->add_flag("--csv", export_csv, "CSV format (one row per task and estimator)")->required();
+  exp->add_option("-o,--output", export_out, "Output file (default: stdout)");
+  exp->callback([] {
+    if (export_out.empty()) {
+      campaign::export_csv(export_file, std::cout);
+      return;
+    }
+    std::ofstream out(export_out);
+    if (!out) throw InputError(export_out + ": cannot write");
+    campaign::export_csv(export_file, out);
+  });
+
+  auto* replay =
+      cmd->add_subcommand("replay", "Re-run one task from its recorded inputs and check it reproduces");
+  static std::string replay_file;
+  static std::size_t replay_task = 0;
+  replay->add_option("RESULTS", replay_file, "Results file")->required();
+  replay->add_option("TASK", replay_task, "Task id (row in /tasks)")->required();
+  replay->callback([] {
+    if (!campaign::replay_task(replay_file, replay_task, std::cout))
+      throw Error("task " + std::to_string(replay_task) + " does not reproduce");
+  });
+
+  auto* keys =
+      cmd->add_subcommand("keys", "List the scenario keys a pipeline accepts (axis, units, choices)");
+  static std::string keys_pipeline = "synthetic";
+  keys->add_option("--pipeline", keys_pipeline, "Pipeline name");
+  keys->callback([] { print_keys(keys_pipeline); });
+}
+
+}  // namespace ttlsim::app

@@ -1,0 +1,99 @@
+#include "campaign/execute.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <memory>
+
+#include "campaign/provenance.hpp"
+
+namespace ttlsim::campaign {
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+template <std::size_t N>
+bool all_finite(const std::array<double, N>& xs) {
+  for (double x : xs)
+    if (!std::isfinite(x)) return false;
+  return true;
+}
+}  // namespace
+
+std::string non_finite_field(const pipeline::TaskResult& r) {
+  if (!all_finite(r.c_true)) return "c_true";
+  for (const auto& e : r.estimators) {
+    if (!all_finite(e.c_hat)) return e.name + " c_hat";
+    if (!std::isfinite(e.rms) || !std::isfinite(e.rms_eta) || !std::isfinite(e.rms_phi))
+      return e.name + " rms";
+  }
+  return "";
+}
+
+std::vector<TaskRecord> execute_unit(const Plan& plan, const WorkUnit& unit,
+                                     const std::vector<std::size_t>& task_ids, const TaskPipeline& pipeline,
+                                     const ExecuteOptions& options) {
+  const std::string host = host_name();
+  auto base_record = [&](std::size_t id) {
+    TaskRecord r;
+    r.task_key = plan.tasks[id].task_key.hex();
+    r.task_id = id;
+    r.run = options.run;
+    r.worker = options.worker;
+    r.host = host;
+    return r;
+  };
+
+  std::unique_ptr<Simulation> sim;
+  std::string sim_error;
+  int sim_attempts = 0;
+  double t_sim = 0;
+  for (int attempt = 1; attempt <= 1 + options.retries && !sim; ++attempt) {
+    sim_attempts = attempt;
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      sim = pipeline.simulate(plan.sim_spec(unit, attempt), pipeline::Deadline(options.time_budget));
+    } catch (const std::exception& e) {
+      sim_error = std::string("simulate: ") + e.what();
+    }
+    t_sim = seconds_since(t0);
+  }
+
+  std::vector<TaskRecord> out;
+  for (std::size_t id : task_ids) {
+    TaskRecord r = base_record(id);
+    r.time_simulate = t_sim;
+    if (!sim) {
+      r.status = TaskStatus::failed;
+      r.error = sim_error;
+      r.attempts = sim_attempts;
+      out.push_back(std::move(r));
+      continue;
+    }
+    for (int attempt = 1; attempt <= 1 + options.retries; ++attempt) {
+      r.attempts = attempt;
+      const auto t0 = std::chrono::steady_clock::now();
+      try {
+        pipeline::TaskResult result = pipeline.analyse(*sim, plan.analysis_spec(plan.tasks[id], attempt),
+                                                       pipeline::Deadline(options.time_budget));
+        const std::string bad = non_finite_field(result);
+        if (!bad.empty()) throw NumericalError("non-finite result (" + bad + ")");
+        r.result = std::move(result);
+        r.status = TaskStatus::done;
+        r.error.clear();
+      } catch (const std::exception& e) {
+        r.status = TaskStatus::failed;
+        r.error = std::string("analyse: ") + e.what();
+        r.result = pipeline::TaskResult{};
+      }
+      r.time_analyse = seconds_since(t0);
+      if (r.status == TaskStatus::done) break;
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+}  // namespace ttlsim::campaign

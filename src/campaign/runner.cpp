@@ -1,0 +1,469 @@
+#include "campaign/runner.hpp"
+
+#include <mpi.h>
+#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <deque>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "campaign/campaign_spec.hpp"
+#include "campaign/execute.hpp"
+#include "campaign/journal.hpp"
+#include "campaign/plan.hpp"
+#include "campaign/provenance.hpp"
+#include "campaign/results_file.hpp"
+#include "campaign/sha256.hpp"
+
+namespace ttlsim::campaign {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+volatile std::sig_atomic_t g_drain = 0;
+extern "C" void on_sigusr1(int) { g_drain = 1; }
+
+enum Tag : int { tag_ready = 1, tag_work = 2, tag_result = 3, tag_stop = 4 };
+constexpr auto poll_sleep = std::chrono::milliseconds(1);
+
+void install_drain_handler() {
+  struct sigaction sa {};
+  sa.sa_handler = on_sigusr1;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;
+  sigaction(SIGUSR1, &sa, nullptr);
+}
+
+// Rank 0's verdict, broadcast so every rank stops together on bad input.
+bool broadcast_ok(bool ok) {
+  int v = ok ? 1 : 0;
+  MPI_Bcast(&v, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  return v == 1;
+}
+
+std::string broadcast_string(std::string s) {
+  long long n = static_cast<long long>(s.size());
+  MPI_Bcast(&n, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
+  s.resize(static_cast<std::size_t>(n));
+  MPI_Bcast(s.data(), static_cast<int>(n), MPI_CHAR, 0, MPI_COMM_WORLD);
+  return s;
+}
+
+void send_text(const std::string& s, int dest, int tag) {
+  MPI_Send(s.data(), static_cast<int>(s.size()), MPI_CHAR, dest, tag, MPI_COMM_WORLD);
+}
+
+// Non-blocking probe; receives a pending message into text when there is one. Open MPI's
+// blocking receive busy-polls a core, so every wait in the runner is MPI_Iprobe + a 1 ms sleep.
+bool try_receive(int source, int tag, MPI_Status& st, std::string& text) {
+  int flag = 0;
+  MPI_Iprobe(source, tag, MPI_COMM_WORLD, &flag, &st);
+  if (!flag) return false;
+  int n = 0;
+  MPI_Get_count(&st, MPI_CHAR, &n);
+  text.assign(static_cast<std::size_t>(n), '\0');
+  MPI_Recv(text.data(), n, MPI_CHAR, st.MPI_SOURCE, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  return true;
+}
+
+std::string receive_polling(int source, MPI_Status& st) {
+  std::string text;
+  while (!try_receive(source, MPI_ANY_TAG, st, text)) std::this_thread::sleep_for(poll_sleep);
+  return text;
+}
+
+std::shared_ptr<spdlog::logger> make_logger(const std::string& out, int rank) {
+  char name[32];
+  std::snprintf(name, sizeof name, "rank-%04d.log", rank);
+  std::vector<spdlog::sink_ptr> sinks;
+  sinks.push_back(
+      std::make_shared<spdlog::sinks::basic_file_sink_mt>((fs::path(log_dir(out)) / name).string()));
+  if (rank == 0) sinks.push_back(std::make_shared<spdlog::sinks::stderr_color_sink_mt>());
+  auto log = std::make_shared<spdlog::logger>("campaign", sinks.begin(), sinks.end());
+  log->set_level(spdlog::get_level());
+  log->flush_on(spdlog::level::info);
+  return log;
+}
+
+// What rank 0 decided before any work: the run number and how this run relates to the journal.
+struct Preflight {
+  int run = 1;
+  std::string mode;  // new, resume, extend, force-new-version
+  JournalContent journal;
+};
+
+std::string describe_dropped(const Plan& old_plan, const std::set<std::string>& new_keys) {
+  std::size_t dropped = 0;
+  std::string example;
+  for (const auto& t : old_plan.tasks) {
+    if (new_keys.contains(t.task_key.hex())) continue;
+    if (dropped++ == 0) {
+      std::string c = old_plan.scenarios[t.scenario].canonical;
+      std::replace(c.begin(), c.end(), '\n', ' ');
+      example = "scenario {" + c + "} seed " + std::to_string(t.seed_index);
+    }
+  }
+  if (dropped == 0) return "";
+  return "the new spec drops or changes " + std::to_string(dropped) + " of the " +
+         std::to_string(old_plan.tasks.size()) + " recorded tasks (e.g. " + example +
+         "); a resume may only add seeds or grid points";
+}
+
+Preflight preflight(const RunOptions& opt, const CampaignSpec& spec, const Plan& plan) {
+  const fs::path out(opt.out);
+  const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
+  if (!fs::is_directory(dir))
+    throw InputError(opt.out + ": output folder " + dir.string() + " does not exist");
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw InputError(opt.out + ": output folder " + dir.string() + " is not writable");
+
+  Preflight p;
+  p.journal = read_journal(journal_path(opt.out));
+  const bool results_exist = fs::exists(out);
+  if (!opt.resume) {
+    if (p.journal.exists || results_exist)
+      throw InputError(opt.out + ": results of a campaign already exist here (" +
+                       (results_exist ? opt.out : journal_path(opt.out)) +
+                       "); use --resume to continue it, or choose another --out");
+    p.mode = "new";
+    return p;
+  }
+  if (!p.journal.exists) {
+    if (results_exist)
+      throw InputError(opt.out + ": cannot resume: its journal " + journal_path(opt.out) + " is missing");
+    p.mode = "new";
+    return p;
+  }
+  if (p.journal.runs.empty())
+    throw InputError(journal_path(opt.out) + ": journal has no run entry; cannot resume");
+  const auto& last = p.journal.runs.back();
+  p.run = last.at("run").get<int>() + 1;
+  std::string problem;
+  const std::string old_version = last.at("result_version").get<std::string>();
+  if (old_version != plan.result_version) {
+    problem = "the result-affecting code version changed (recorded '" + old_version + "', this build '" +
+              plan.result_version + "')";
+  } else {
+    try {
+      const CampaignSpec old = parse_campaign_spec(last.at("spec_text").get<std::string>(),
+                                                   journal_path(opt.out) + " (recorded spec)");
+      if (fixed_settings_text(old) != fixed_settings_text(spec)) {
+        problem = "campaign settings other than seeds and scenarios changed (recorded: " +
+                  fixed_settings_text(old) + "; now: " + fixed_settings_text(spec) + ")";
+        std::replace(problem.begin(), problem.end(), '\n', ' ');
+      } else {
+        std::set<std::string> keys;
+        for (const auto& t : plan.tasks) keys.insert(t.task_key.hex());
+        const Plan old_plan = make_plan(old);
+        problem = describe_dropped(old_plan, keys);
+        if (problem.empty()) p.mode = old_plan.tasks.size() == plan.tasks.size() ? "resume" : "extend";
+      }
+    } catch (const InputError& e) {
+      problem = std::string("the recorded spec is no longer valid: ") + e.what();
+    }
+  }
+  if (!problem.empty()) {
+    if (!opt.force_new_version)
+      throw InputError(
+          opt.out + ": cannot resume: " + problem +
+          ". Rerun with --force-new-version to continue as a new version of the campaign in this "
+          "file (results whose task keys still match are kept; the change is recorded)");
+    p.mode = "force-new-version";
+  }
+  return p;
+}
+
+struct Counters {
+  std::size_t total = 0, done = 0, failed = 0, finished_this_run = 0;
+  Clock::time_point start = Clock::now(), last_log = Clock::now();
+};
+
+void log_progress(spdlog::logger& log, Counters& c, bool force, double interval) {
+  const auto now = Clock::now();
+  if (!force && std::chrono::duration<double>(now - c.last_log).count() < interval) return;
+  c.last_log = now;
+  const double elapsed = std::chrono::duration<double>(now - c.start).count();
+  const double rate = elapsed > 0 ? static_cast<double>(c.finished_this_run) / elapsed : 0;
+  const std::size_t left = c.total - c.done - c.failed;
+  const std::string eta = rate > 0 ? fmt::format("{:.0f} s", static_cast<double>(left) / rate) : "unknown";
+  log.info("progress: done {} failed {} / total {} | {:.3g} tasks/s, ETA {}", c.done, c.failed, c.total, rate,
+           eta);
+}
+
+void count(Counters& c, const std::vector<TaskRecord>& recs) {
+  for (const auto& r : recs) {
+    ++(r.status == TaskStatus::done ? c.done : c.failed);
+    ++c.finished_this_run;
+  }
+}
+
+nlohmann::json dispatch_entry(const Plan& plan, const std::vector<std::size_t>& ids, int run, int worker) {
+  nlohmann::json keys = nlohmann::json::array();
+  for (auto id : ids) keys.push_back(plan.tasks[id].task_key.hex());
+  return {{"type", "dispatch"}, {"run", run}, {"worker", worker}, {"keys", keys}};
+}
+
+void store(JournalContent& jc, Journal& journal, std::vector<TaskRecord> recs) {
+  std::vector<nlohmann::json> lines;
+  for (const auto& r : recs) lines.push_back(to_json(r));
+  journal.append_all(lines, true);
+  for (auto& r : recs) jc.tasks[r.task_key] = std::move(r);
+}
+
+void note_dispatch(JournalContent& jc, Journal& journal, const nlohmann::json& entry) {
+  journal.append(entry, false);
+  for (const auto& k : entry.at("keys")) ++jc.dispatches[k.get<std::string>()];
+}
+
+// Work left: per unit, the task ids without a record, in scheduling order.
+std::deque<std::pair<std::size_t, std::vector<std::size_t>>> pending_units(const Plan& plan,
+                                                                           const JournalContent& jc) {
+  std::deque<std::pair<std::size_t, std::vector<std::size_t>>> q;
+  for (std::size_t u : plan.schedule_order()) {
+    std::vector<std::size_t> ids;
+    for (std::size_t id : plan.units[u].tasks)
+      if (!jc.tasks.contains(plan.tasks[id].task_key.hex())) ids.push_back(id);
+    if (!ids.empty()) q.emplace_back(u, std::move(ids));
+  }
+  return q;
+}
+
+void worker_loop(const Plan& plan, const CampaignSpec& spec, int run, int rank, spdlog::logger& log) {
+  const TaskPipeline& pipe = spec.task_pipeline();
+  const ExecuteOptions eo{spec.retries, spec.time_budget, run, rank};
+  send_text("", 0, tag_ready);
+  for (;;) {
+    MPI_Status st;
+    const std::string msg = receive_polling(0, st);
+    if (st.MPI_TAG == tag_stop) break;
+    const auto work = nlohmann::json::parse(msg);
+    const auto unit = work.at("unit").get<std::size_t>();
+    const auto ids = work.at("tasks").get<std::vector<std::size_t>>();
+    log.info("unit {} ({} tasks) started", unit, ids.size());
+    const auto recs = execute_unit(plan, plan.units[unit], ids, pipe, eo);
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& r : recs) {
+      if (r.status == TaskStatus::failed) log.warn("task {} failed: {}", r.task_id, r.error);
+      out.push_back(to_json(r));
+    }
+    send_text(out.dump(), 0, tag_result);
+    log.info("unit {} finished", unit);
+  }
+}
+
+}  // namespace
+
+void run_campaign(const RunOptions& opt) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  install_drain_handler();
+
+  // Rank 0 reads and validates the spec and the output; the others follow its verdict quietly.
+  std::string text;
+  std::optional<CampaignSpec> spec;
+  std::optional<Plan> plan;
+  Preflight pf;
+  std::exception_ptr failure;
+  if (rank == 0) {
+    try {
+      spec = read_campaign_spec(opt.spec_path);
+      plan = make_plan(*spec);
+      text = spec->text;
+    } catch (...) {
+      failure = std::current_exception();
+    }
+  }
+  if (!broadcast_ok(!failure)) {
+    if (failure) std::rethrow_exception(failure);
+    return;
+  }
+  text = broadcast_string(text);
+  if (rank != 0) {
+    spec = parse_campaign_spec(text, opt.spec_path);
+    plan = make_plan(*spec);
+  }
+
+  std::unique_ptr<ResultsLock> lock;
+  std::unique_ptr<Journal> journal;
+  if (rank == 0) {
+    try {
+      pf = preflight(opt, *spec, *plan);
+      lock = std::make_unique<ResultsLock>(opt.out);
+      // Re-read under the lock: a run that held it until now may have added records.
+      pf.journal = read_journal(journal_path(opt.out));
+      fs::create_directories(log_dir(opt.out));
+      journal = std::make_unique<Journal>(journal_path(opt.out));
+    } catch (...) {
+      failure = std::current_exception();
+    }
+  }
+  if (!broadcast_ok(!failure)) {
+    if (failure) std::rethrow_exception(failure);
+    return;
+  }
+  MPI_Bcast(&pf.run, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  auto log = make_logger(opt.out, rank);
+
+  if (rank != 0) {
+    worker_loop(*plan, *spec, pf.run, rank, *log);
+    return;
+  }
+
+  // ---- rank 0 -------------------------------------------------------------------------------
+  JournalContent& jc = pf.journal;
+  const std::string started = utc_now();
+  journal->append({{"type", "run"},
+                   {"run", pf.run},
+                   {"time", started},
+                   {"ranks", size},
+                   {"mode", pf.mode},
+                   {"spec_path", opt.spec_path},
+                   {"spec_text", spec->text},
+                   {"spec_sha256", sha256(spec->text).hex()},
+                   {"pipeline", plan->pipeline},
+                   {"result_version", plan->result_version},
+                   {"code_version", code_version()}},
+                  true);
+  jc.runs.push_back(nlohmann::json{{"run", pf.run},
+                                   {"time", started},
+                                   {"ranks", size},
+                                   {"mode", pf.mode},
+                                   {"spec_sha256", sha256(spec->text).hex()}});
+
+  auto queue = pending_units(*plan, jc);
+  Counters c;
+  c.total = plan->tasks.size();
+  const Progress before = progress_of(*plan, jc);
+  c.done = before.done;
+  c.failed = before.failed;
+  log->info("campaign '{}' run {} ({}): {} tasks, {} already recorded, {} work units to run on {} worker(s)",
+            spec->name, pf.run, pf.mode, c.total, before.done + before.failed, queue.size(),
+            size == 1 ? 1 : size - 1);
+  if (spec->pipeline == "synthetic")
+    log->warn("pipeline 'synthetic' is a TEST DOUBLE: its numbers are not physics");
+
+  if (size == 1) {
+    const ExecuteOptions eo{spec->retries, spec->time_budget, pf.run, 0};
+    while (!queue.empty() && !g_drain) {
+      auto [u, ids] = queue.front();
+      queue.pop_front();
+      note_dispatch(jc, *journal, dispatch_entry(*plan, ids, pf.run, 0));
+      auto recs = execute_unit(*plan, plan->units[u], ids, spec->task_pipeline(), eo);
+      for (const auto& r : recs)
+        if (r.status == TaskStatus::failed) log->warn("task {} failed: {}", r.task_id, r.error);
+      count(c, recs);
+      store(jc, *journal, std::move(recs));
+      log_progress(*log, c, false, spec->progress_interval);
+    }
+  } else {
+    std::set<int> idle;
+    std::map<int, std::size_t> busy;
+    std::set<int> stopped;
+    bool drain_logged = false;
+    for (;;) {
+      if (g_drain && !drain_logged) {
+        log->warn("SIGUSR1: draining — no new work, waiting for {} running unit(s)", busy.size());
+        drain_logged = true;
+      }
+      while (!g_drain && !idle.empty() && !queue.empty()) {
+        const int w = *idle.begin();
+        idle.erase(idle.begin());
+        auto [u, ids] = queue.front();
+        queue.pop_front();
+        note_dispatch(jc, *journal, dispatch_entry(*plan, ids, pf.run, w));
+        send_text(nlohmann::json{{"unit", u}, {"tasks", ids}}.dump(), w, tag_work);
+        busy[w] = u;
+      }
+      // Idle workers with nothing left to do are stopped at once (they would otherwise wait).
+      if (g_drain || queue.empty()) {
+        for (int w : idle) {
+          send_text("", w, tag_stop);
+          stopped.insert(w);
+        }
+        idle.clear();
+      }
+      if (static_cast<int>(stopped.size()) == size - 1) break;
+      MPI_Status st;
+      std::string msg;
+      if (!try_receive(MPI_ANY_SOURCE, MPI_ANY_TAG, st, msg)) {
+        std::this_thread::sleep_for(poll_sleep);
+        log_progress(*log, c, false, spec->progress_interval);
+        continue;
+      }
+      if (st.MPI_TAG == tag_result) {
+        std::vector<TaskRecord> recs;
+        for (const auto& j : nlohmann::json::parse(msg)) recs.push_back(record_from_json(j));
+        for (const auto& r : recs)
+          if (r.status == TaskStatus::failed)
+            log->warn("task {} failed on rank {}: {}", r.task_id, st.MPI_SOURCE, r.error);
+        count(c, recs);
+        store(jc, *journal, std::move(recs));
+        busy.erase(st.MPI_SOURCE);
+      }
+      idle.insert(st.MPI_SOURCE);
+      log_progress(*log, c, false, spec->progress_interval);
+    }
+  }
+  log_progress(*log, c, true, spec->progress_interval);
+
+  RunInfo info;
+  info.started_utc = jc.runs.front().value("time", started);
+  info.finished_utc = utc_now();
+  info.runs = static_cast<int>(jc.runs.size());
+  for (const auto& r : jc.runs)
+    info.history += "run " + std::to_string(r.value("run", 0)) + " at " + r.value("time", "") + ": " +
+                    std::to_string(r.value("ranks", 0)) + " rank(s), " + r.value("mode", "") +
+                    ", spec sha256 " + r.value("spec_sha256", "") + "\n";
+  write_results_file(opt.out, *spec, *plan, jc, info);
+  const Progress after = progress_of(*plan, jc);
+  journal->append({{"type", "end"},
+                   {"run", pf.run},
+                   {"time", info.finished_utc},
+                   {"done", after.done},
+                   {"failed", after.failed},
+                   {"pending", after.pending}},
+                  true);
+  log->info("results written to {}: {} done, {} failed, {} pending", opt.out, after.done, after.failed,
+            after.pending);
+  if (after.pending > 0)
+    throw IncompleteCampaign("campaign stopped with " + std::to_string(after.pending) + " of " +
+                             std::to_string(c.total) + " tasks left; rerun with --resume to complete it");
+}
+
+void run_campaign_process(const RunOptions& opt) {
+  int provided = 0;
+  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  try {
+    run_campaign(opt);
+  } catch (const InputError&) {
+    // Raised before any work, after every rank was told to stop.
+    MPI_Finalize();
+    throw;
+  } catch (const IncompleteCampaign&) {
+    MPI_Finalize();
+    throw;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    if (size > 1) MPI_Abort(MPI_COMM_WORLD, static_cast<int>(ExitCode::failure));
+    MPI_Finalize();
+    throw;
+  }
+  MPI_Finalize();
+}
+
+}  // namespace ttlsim::campaign

@@ -1,0 +1,366 @@
+#include "campaign/tools.hpp"
+
+#include <fcntl.h>
+#include <hdf5.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "campaign/campaign_spec.hpp"
+#include "campaign/canonical.hpp"
+#include "campaign/execute.hpp"
+#include "campaign/journal.hpp"
+#include "campaign/plan.hpp"
+#include "campaign/schema_text.hpp"
+#include "core/error.hpp"
+#include "io/hdf5_file.hpp"
+
+namespace ttlsim::campaign {
+
+namespace {
+
+std::vector<std::string> read_strings(const io::File& f, const std::string& path) {
+  io::Handle ds(H5Dopen2(f.id(), path.c_str(), H5P_DEFAULT));
+  if (!ds.valid()) throw InputError(f.path() + ": missing dataset " + path);
+  io::Handle type(H5Dget_type(ds.get()));
+  if (H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) > 0)
+    throw InputError(f.path() + ": dataset " + path + " is not a fixed-length string array");
+  const std::size_t width = H5Tget_size(type.get());
+  io::Handle space(H5Dget_space(ds.get()));
+  const auto n = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.get()));
+  std::vector<char> buf(n * width);
+  if (n > 0 && H5Dread(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) < 0)
+    throw InputError(f.path() + ": cannot read dataset " + path);
+  std::vector<std::string> out(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const char* p = buf.data() + i * width;
+    out[i].assign(p, strnlen(p, width));
+  }
+  return out;
+}
+
+// Scenario keys whose value differs between scenarios, in key order.
+std::vector<std::string> varying_keys(const std::vector<std::map<std::string, std::string>>& scenarios) {
+  std::vector<std::string> keys;
+  if (scenarios.empty()) return keys;
+  for (const auto& [k, v] : scenarios.front())
+    for (const auto& s : scenarios)
+      if (!s.contains(k) || s.at(k) != v) {
+        keys.push_back(k);
+        break;
+      }
+  return keys;
+}
+
+std::map<std::string, std::string> parse_canonical(const std::string& text) {
+  std::map<std::string, std::string> m;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    const auto eq = line.find('=');
+    if (eq != std::string::npos) m[line.substr(0, eq)] = line.substr(eq + 1);
+  }
+  return m;
+}
+
+bool lock_is_held(const std::string& results_path) {
+  const int fd = ::open(lock_path(results_path).c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  const bool held = ::flock(fd, LOCK_SH | LOCK_NB) != 0;
+  ::close(fd);
+  return held;
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string num(double x) {
+  if (std::isnan(x)) return "";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
+bool same_bits(double a, double b) {
+  if (std::isnan(a) && std::isnan(b)) return true;
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+}  // namespace
+
+void print_status(const std::string& results_path, bool json, std::ostream& out) {
+  const JournalContent jc = read_journal(journal_path(results_path));
+  if (!jc.exists || jc.runs.empty())
+    throw InputError(results_path + ": no campaign journal at " + journal_path(results_path));
+  const auto& last = jc.runs.back();
+  const CampaignSpec spec = parse_campaign_spec(last.at("spec_text").get<std::string>(),
+                                                journal_path(results_path) + " (recorded spec)");
+  const std::string version = last.at("result_version").get<std::string>();
+  const Plan plan = make_plan(spec, &version);
+  const bool running = lock_is_held(results_path);
+  const bool ended = !jc.ends.empty() && jc.ends.back().at("run") == last.at("run");
+
+  std::vector<std::map<std::string, std::string>> canon;
+  for (const auto& s : plan.scenarios) canon.push_back(parse_canonical(s.canonical));
+  const auto keys = varying_keys(canon);
+  struct Row {
+    std::size_t done = 0, failed = 0, total = 0;
+  };
+  std::vector<Row> rows(plan.scenarios.size());
+  Row all;
+  nlohmann::json failures = nlohmann::json::array();
+  for (const auto& t : plan.tasks) {
+    ++rows[t.scenario].total;
+    ++all.total;
+    auto it = jc.tasks.find(t.task_key.hex());
+    if (it == jc.tasks.end()) continue;
+    if (it->second.status == TaskStatus::done) {
+      ++rows[t.scenario].done;
+      ++all.done;
+    } else {
+      ++rows[t.scenario].failed;
+      ++all.failed;
+      failures.push_back(
+          {{"task", t.id}, {"scenario", t.scenario}, {"seed", t.seed_index}, {"error", it->second.error}});
+    }
+  }
+  const std::string state = running ? "running" : ended ? "stopped" : "interrupted";
+  if (json) {
+    nlohmann::json j{
+        {"campaign", spec.name}, {"results", results_path}, {"state", state},
+        {"run", last.at("run")}, {"mode", last.at("mode")}, {"total", all.total},
+        {"done", all.done},      {"failed", all.failed},    {"pending", all.total - all.done - all.failed}};
+    nlohmann::json sc = nlohmann::json::array();
+    for (std::size_t s = 0; s < rows.size(); ++s) {
+      nlohmann::json k = nlohmann::json::object();
+      for (const auto& key : keys) k[key] = canon[s].at(key);
+      sc.push_back({{"index", s},
+                    {"done", rows[s].done},
+                    {"failed", rows[s].failed},
+                    {"total", rows[s].total},
+                    {"keys", k}});
+    }
+    j["scenarios"] = sc;
+    j["failures"] = failures;
+    out << j.dump() << "\n";
+    return;
+  }
+  out << "campaign '" << spec.name << "' (" << results_path << "): " << state << ", run "
+      << last.at("run").get<int>() << " (" << last.at("mode").get<std::string>() << ")\n";
+  out << "total: done " << all.done << "/" << all.total << ", failed " << all.failed << ", pending "
+      << all.total - all.done - all.failed << "\n";
+  for (std::size_t s = 0; s < rows.size(); ++s) {
+    out << "scenario " << s << ": done " << rows[s].done << "/" << rows[s].total << ", failed "
+        << rows[s].failed;
+    for (const auto& key : keys) out << "  " << key << "=" << canon[s].at(key);
+    out << "\n";
+  }
+  if (!failures.empty()) out << "failures:\n";
+  for (const auto& f : failures)
+    out << "  task " << f["task"] << " (scenario " << f["scenario"] << ", seed " << f["seed"]
+        << "): " << f["error"].get<std::string>() << "\n";
+}
+
+void export_csv(const std::string& results_path, std::ostream& out) {
+  const io::File f = io::File::open(results_path);
+  const auto scen_text = read_strings(f, "scenarios/canonical");
+  std::vector<std::map<std::string, std::string>> canon;
+  for (const auto& s : scen_text) canon.push_back(parse_canonical(s));
+  const auto keys = varying_keys(canon);
+  const auto scenario = f.read_int64("tasks/scenario");
+  const auto seed = f.read_int64("tasks/seed_index");
+  const auto status = f.read_int64("tasks/status");
+  const auto errors = read_strings(f, "tasks/error");
+  std::vector<std::string> estimators;
+  std::istringstream est(f.attr_string("/", "estimators"));
+  for (std::string e; std::getline(est, e, ',');) estimators.push_back(e);
+
+  out << "task_id,scenario,seed_index,status";
+  for (const auto& k : keys) out << "," << csv_field(k);
+  out << ",estimator,rms_m_per_rad,rms_eta_m_per_rad,rms_phi_m_per_rad,rms_rel,lambda,error\n";
+  static const char* status_name[] = {"pending", "done", "failed"};
+  for (const auto& e : estimators) {
+    const std::string g = "tasks/estimators/" + e + "/";
+    const auto rms = f.read_vector(g + "rms"), eta = f.read_vector(g + "rms_eta"),
+               phi = f.read_vector(g + "rms_phi"), rel = f.read_vector(g + "rms_rel"),
+               lam = f.read_vector(g + "lambda");
+    for (std::size_t i = 0; i < scenario.size(); ++i) {
+      const auto s = static_cast<std::size_t>(scenario[i]);
+      const auto& sc = canon.at(s);
+      if (sc.contains("estimators") && sc.at("estimators").find("\"" + e + "\"") == std::string::npos)
+        continue;
+      out << i << "," << s << "," << seed[i] << ","
+          << status_name[status[i] >= 0 && status[i] <= 2 ? status[i] : 0];
+      for (const auto& k : keys) out << "," << csv_field(sc.contains(k) ? sc.at(k) : "");
+      out << "," << e << "," << num(rms[i]) << "," << num(eta[i]) << "," << num(phi[i]) << "," << num(rel[i])
+          << "," << num(lam[i]) << "," << csv_field(errors[i]) << "\n";
+    }
+  }
+}
+
+bool replay_task(const std::string& results_path, std::size_t task_id, std::ostream& out) {
+  const io::File f = io::File::open(results_path);
+  const CampaignSpec spec =
+      parse_campaign_spec(f.attr_string("/", "spec_text"), results_path + " (spec_text)");
+  const std::string recorded_version = f.attr_string("/", "result_version");
+  const Plan plan = make_plan(spec);
+  if (plan.result_version != recorded_version)
+    throw InputError(results_path + ": recorded with result version '" + recorded_version +
+                     "', this build computes '" + plan.result_version + "': a replay cannot reproduce it");
+  if (task_id >= plan.tasks.size())
+    throw InputError(results_path + ": task " + std::to_string(task_id) + " does not exist (0.." +
+                     std::to_string(plan.tasks.size() - 1) + ")");
+  const auto keys = read_strings(f, "tasks/task_key");
+  if (keys.at(task_id) != plan.tasks[task_id].task_key.hex())
+    throw InputError(results_path + ": task " + std::to_string(task_id) +
+                     " key differs from the recorded spec's plan");
+  const auto status = f.read_int64("tasks/status");
+  if (status.at(task_id) == static_cast<std::int64_t>(TaskStatus::pending))
+    throw InputError(results_path + ": task " + std::to_string(task_id) + " has not been computed yet");
+
+  const auto& task = plan.tasks[task_id];
+  const ExecuteOptions eo{spec.retries, spec.time_budget, 0, 0};
+  const TaskRecord r = execute_unit(plan, plan.units[task.unit], {task_id}, spec.task_pipeline(), eo).front();
+
+  std::size_t compared = 0;
+  std::vector<std::string> diffs;
+  auto check = [&](const std::string& path, const double* values, std::size_t n) {
+    const io::Array row = f.read_rows(path, task_id, 1);
+    for (std::size_t j = 0; j < n; ++j) {
+      ++compared;
+      if (!same_bits(row.data.at(j), values[j])) {
+        diffs.push_back(path + "[" + std::to_string(j) + "]: stored " + num(row.data[j]) + ", replay " +
+                        num(values[j]));
+        return;
+      }
+    }
+  };
+  if (static_cast<std::int64_t>(r.status) != status[task_id])
+    diffs.push_back("status: stored " + std::to_string(status[task_id]) + ", replay " +
+                    std::to_string(static_cast<int>(r.status)));
+  if (r.status == TaskStatus::done && diffs.empty()) {
+    const auto& t = r.result;
+    check("tasks/c_true", t.c_true.data(), 24);
+    check("tasks/bias_k", t.bias_k.data(), 8);
+    check("tasks/dws_correlation", t.dws_correlation.data(), 144);
+    check("tasks/sigma_inst", &t.sigma_inst, 1);
+    check("tasks/subtraction_rms", &t.subtraction_rms, 1);
+    check("tasks/subtraction_max", &t.subtraction_max, 1);
+    for (const auto& e : t.estimators) {
+      const std::string g = "tasks/estimators/" + e.name + "/";
+      check(g + "c_hat", e.c_hat.data(), 24);
+      check(g + "sigma", e.sigma.data(), 24);
+      const double scalars[] = {e.rms, e.rms_eta, e.rms_phi, e.rms_rel, e.lambda, e.condition_number};
+      const char* names[] = {"rms", "rms_eta", "rms_phi", "rms_rel", "lambda", "condition_number"};
+      for (int k = 0; k < 6; ++k) check(g + names[k], &scalars[k], 1);
+    }
+  } else if (r.status == TaskStatus::failed && diffs.empty()) {
+    const auto errors = read_strings(f, "tasks/error");
+    if (errors.at(task_id) != r.error)
+      diffs.push_back("error: stored '" + errors[task_id] + "', replay '" + r.error + "'");
+    ++compared;
+  }
+  if (diffs.empty()) {
+    out << "task " << task_id << " reproduces: " << compared << " stored values bit-identical\n";
+    return true;
+  }
+  out << "task " << task_id << " does NOT reproduce:\n";
+  for (const auto& d : diffs) out << "  " << d << "\n";
+  return false;
+}
+
+std::vector<std::string> validate_results(const std::string& results_path) {
+  const io::File f = io::File::open(results_path);
+  const auto schema = nlohmann::json::parse(schema_v1_text);
+  std::vector<std::string> problems;
+  auto problem = [&](const std::string& s) { problems.push_back(results_path + ": " + s); };
+
+  if (!f.has_attr("/", "schema") || f.attr_string("/", "schema") != schema.at("schema").get<std::string>()) {
+    problem("root attribute 'schema' is missing or not '" + schema.at("schema").get<std::string>() + "'");
+    return problems;
+  }
+  if (f.attr_int("/", "schema_version") != schema.at("version").get<std::int64_t>()) {
+    problem("schema_version " + std::to_string(f.attr_int("/", "schema_version")) +
+            " is not supported (this build: " + std::to_string(schema.at("version").get<int>()) + ")");
+    return problems;
+  }
+  for (const auto& a : schema.at("root_attributes")) {
+    const std::string name = a.at("name");
+    if (!f.has_attr("/", name)) {
+      problem("root attribute '" + name + "' is missing");
+      continue;
+    }
+    io::Handle attr(H5Aopen(f.id(), name.c_str(), H5P_DEFAULT));
+    io::Handle type(H5Aget_type(attr.get()));
+    const bool want_string = a.at("type") == "string";
+    if ((H5Tget_class(type.get()) == H5T_STRING) != want_string)
+      problem("root attribute '" + name + "' has the wrong type (expected " +
+              a.at("type").get<std::string>() + ")");
+  }
+  if (!problems.empty()) return problems;
+
+  std::map<std::string, std::int64_t> dims;
+  for (const auto& [d, _] : schema.at("dimensions").items()) dims[d] = f.attr_int("/", d);
+  std::vector<std::string> estimators;
+  std::istringstream est(f.attr_string("/", "estimators"));
+  for (std::string e; std::getline(est, e, ',');) estimators.push_back(e);
+
+  for (const auto& d : schema.at("datasets")) {
+    const std::string pattern = d.at("path");
+    std::vector<std::string> paths;
+    const auto ph = pattern.find("{estimator}");
+    if (ph == std::string::npos)
+      paths.push_back(pattern);
+    else
+      for (const auto& e : estimators) paths.push_back(pattern.substr(0, ph) + e + pattern.substr(ph + 11));
+    for (const auto& path : paths) {
+      if (!f.is_dataset(path)) {
+        problem("dataset '" + path + "' is missing");
+        continue;
+      }
+      io::Shape expected;
+      std::string expected_text;
+      for (const auto& s : d.at("shape")) {
+        const std::size_t n =
+            s.is_string() ? static_cast<std::size_t>(dims.at(s.get<std::string>())) : s.get<std::size_t>();
+        expected.push_back(n);
+        expected_text += (expected_text.empty() ? "" : ", ") +
+                         (s.is_string() ? s.get<std::string>() + "=" + std::to_string(n) : std::to_string(n));
+      }
+      const io::Shape got = f.shape(path);
+      if (got != expected) {
+        std::string g;
+        for (auto n : got) g += (g.empty() ? "" : ", ") + std::to_string(n);
+        problem("dataset '" + path + "' has shape (" + g + "), expected (" + expected_text + ")");
+      }
+      io::Handle ds(H5Dopen2(f.id(), path.c_str(), H5P_DEFAULT));
+      io::Handle type(H5Dget_type(ds.get()));
+      const std::string dtype = d.at("dtype");
+      const H5T_class_t cls = H5Tget_class(type.get());
+      const std::size_t size = H5Tget_size(type.get());
+      const bool ok = dtype == "float64" ? cls == H5T_FLOAT && size == 8
+                      : dtype == "int64"
+                          ? cls == H5T_INTEGER && size == 8 && H5Tget_sign(type.get()) == H5T_SGN_2
+                      : dtype == "string" ? cls == H5T_STRING
+                                          : false;
+      if (!ok) problem("dataset '" + path + "' has the wrong dtype (expected " + dtype + ")");
+      if (!f.has_attr(path, "units"))
+        problem("dataset '" + path + "' has no 'units' attribute");
+      else if (f.units(path) != d.at("units").get<std::string>())
+        problem("dataset '" + path + "' has units '" + f.units(path) + "', expected '" +
+                d.at("units").get<std::string>() + "'");
+    }
+  }
+  return problems;
+}
+
+}  // namespace ttlsim::campaign

@@ -1,0 +1,23 @@
+#pragma once
+// `ttlsim campaign status | export | replay` and `ttlsim validate` (docs/campaign-spec.md, "Tools").
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace ttlsim::campaign {
+
+// Progress from the journal (works while a run is going and after a kill): overall and per
+// scenario done/failed/total, failures with their messages, whether a run holds the lock.
+void print_status(const std::string& results_path, bool json, std::ostream& out);
+
+// One CSV row per (task, estimator): ids, status, the scenario keys that vary, the RMS family.
+void export_csv(const std::string& results_path, std::ostream& out);
+
+// Re-run one task (by row id) from the inputs recorded in the results file and compare every
+// result field bit for bit with the stored row. Returns true when it reproduces.
+bool replay_task(const std::string& results_path, std::size_t task_id, std::ostream& out);
+
+// Problems of a results file against the machine-readable schema (empty: valid).
+std::vector<std::string> validate_results(const std::string& results_path);
+
+}  // namespace ttlsim::campaign
