@@ -1,1 +1,1 @@
-ttlsim_glob_tests(MODULE closedloop DEPS ttlsim::closedloop)
+ttlsim_glob_tests(MODULE closedloop DEPS ttlsim::closedloop ttlsim::dsp)
