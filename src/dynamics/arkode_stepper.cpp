@@ -32,10 +32,8 @@ void check(int flag, const char* call) {
 }
 }  // namespace
 
-ArkodeStepper::ArkodeStepper(const SpacecraftDynamics& model, double h)
-    : impl_(std::make_unique<Impl>()), h_(h) {
+ArkodeStepper::ArkodeStepper(double h) : impl_(std::make_unique<Impl>()), h_(h) {
   Impl& m = *impl_;
-  m.model = &model;
   check(SUNContext_Create(nullptr, &m.ctx), "SUNContext_Create");
   m.y = N_VNew_Serial(n_state, m.ctx);
   if (!m.y) throw NumericalError("ARKODE N_VNew_Serial failed");
@@ -53,8 +51,9 @@ ArkodeStepper::~ArkodeStepper() {
   SUNContext_Free(&impl_->ctx);
 }
 
-void ArkodeStepper::step(const StepInputs& in, double t, PlantState& x) {
+void ArkodeStepper::step(const SpacecraftDynamics& model, const StepInputs& in, double t, PlantState& x) {
   Impl& m = *impl_;
+  m.model = &model;
   m.inputs = &in;
   Eigen::Map<PlantState>(N_VGetArrayPointer(m.y)) = x;
   check(ERKStepReset(m.mem, t, m.y), "ERKStepReset");
@@ -64,6 +63,7 @@ void ArkodeStepper::step(const StepInputs& in, double t, PlantState& x) {
     throw NumericalError("ARKODE took a step to t = " + std::to_string(t_ret) + " instead of " +
                          std::to_string(t + h_));
   x = Eigen::Map<const PlantState>(N_VGetArrayPointer(m.y));
+  m.model = nullptr;
   m.inputs = nullptr;
 }
 

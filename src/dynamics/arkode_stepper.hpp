@@ -13,13 +13,14 @@ namespace ttlsim::dynamics {
 
 class ArkodeStepper {
  public:
-  ArkodeStepper(const SpacecraftDynamics& model, double h);
+  explicit ArkodeStepper(double h);
   ~ArkodeStepper();
   ArkodeStepper(const ArkodeStepper&) = delete;
   ArkodeStepper& operator=(const ArkodeStepper&) = delete;
 
-  // Advances x from t to t + h with the inputs `in` held; throws NumericalError on failure.
-  void step(const StepInputs& in, double t, PlantState& x);
+  // Advances x from t to t + h under `model` with the inputs `in` held; throws NumericalError on
+  // failure. The model is passed per step (not stored), so the owner may be moved freely.
+  void step(const SpacecraftDynamics& model, const StepInputs& in, double t, PlantState& x);
   // Number of right-hand-side evaluations so far (6 per step with the reset).
   long rhs_evaluations() const;
   double step_size() const { return h_; }

@@ -11,14 +11,14 @@ namespace ttlsim::dynamics {
 SpacecraftPlant::SpacecraftPlant(const PlantParameters& p, DynamicsOptions options, Integrator integrator,
                                  double dt)
     : model_(p, options), integrator_(integrator), dt_(dt) {
-  if (integrator_ == Integrator::arkode) arkode_ = std::make_unique<ArkodeStepper>(model_, dt_);
+  if (integrator_ == Integrator::arkode) arkode_ = std::make_unique<ArkodeStepper>(dt_);
 }
 
 void SpacecraftPlant::step(const ActuationInput& act, const OrbitInput& orbit) {
   const double t = time();
   const StepInputs in = SpacecraftDynamics::step_inputs(t, act, orbit, x_);
   if (arkode_) {
-    arkode_->step(in, t, x_);
+    arkode_->step(model_, in, t, x_);
   } else {
     x_ = rkf45_step([&](double ts, const PlantState& xs) { return model_.derivative(in, ts, xs); }, t, x_,
                     dt_);

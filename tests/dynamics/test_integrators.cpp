@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <vector>
 // arkode_butcher.h uses FILE without including <cstdio>.
 #include <arkode/arkode_butcher_erk.h>
 
@@ -71,6 +72,22 @@ TEST(Integrators, ArkodeSeesAHeldInputChangeAtOnce) {
   EXPECT_LE((mosa_alpha(fast.state(), 0) - mosa_alpha(ref.state(), 0)).norm(),
             1e-14 * mosa_alpha(ref.state(), 0).norm());
   EXPECT_EQ(ref.time(), 200.0 / 16.0);
+}
+
+TEST(Integrators, PlantsCanBeMovedIntoContainers) {
+  // The ARKODE stepper must not keep a pointer into a moved-from plant.
+  const auto p = representative_parameters();
+  std::vector<SpacecraftPlant> plants;
+  for (int k = 0; k < 3; ++k)
+    plants.emplace_back(p, DynamicsOptions{}, k == 0 ? Integrator::rkf45 : Integrator::arkode);
+  plants.shrink_to_fit();
+  std::vector<SpacecraftPlant> moved = std::move(plants);
+  moved.push_back(SpacecraftPlant(p, {}, Integrator::arkode));
+  ActuationInput u;
+  u.thrust_torque = Vec3(1e-6, 2e-6, -1e-6);
+  for (int k = 0; k < 100; ++k)
+    for (auto& plant : moved) plant.step(u, representative_orbit(plant.time()));
+  for (const auto& plant : moved) EXPECT_EQ(plant.state(), moved[0].state());
 }
 
 TEST(Integrators, FastPathAgreesWithArkodeUnderARepresentativeLoop) {
