@@ -73,7 +73,8 @@ std::vector<TaskRecord> execute_unit(const Plan& plan, const WorkUnit& unit,
       continue;
     }
     for (int attempt = 1; attempt <= 1 + options.retries; ++attempt) {
-      r.attempts = attempt;
+      // Tries of this task: the simulate() retries it waited for plus its analyse() tries.
+      r.attempts = sim_attempts - 1 + attempt;
       const auto t0 = std::chrono::steady_clock::now();
       try {
         pipeline::TaskResult result = pipeline.analyse(*sim, plan.analysis_spec(plan.tasks[id], attempt),

@@ -1,3 +1,18 @@
 # Campaign runner tests: unit tests (GoogleTest) and shell-driven integration tests under mpirun.
 ttlsim_test(NAME campaign_keys SOURCES test_keys.cpp DEPS ttlsim::campaign LABELS unit TIMEOUT 60)
 ttlsim_test(NAME campaign_spec SOURCES test_spec.cpp DEPS ttlsim::campaign LABELS unit TIMEOUT 60)
+
+# Shell-driven integration tests: run the ttlsim executable, under mpirun where it matters.
+set(CAMPAIGN_SHELL_TESTS determinism:mpi kill_resume:mpi drain_resume:mpi extend_seeds:mpi failures:mpi
+                         bad_input:integration validate:integration tools:mpi)
+foreach(entry IN LISTS CAMPAIGN_SHELL_TESTS)
+  string(REPLACE ":" ";" parts ${entry})
+  list(GET parts 0 name)
+  list(GET parts 1 label)
+  add_test(NAME campaign_${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh $<TARGET_FILE:ttlsim>
+                                         ${PROJECT_SOURCE_DIR})
+  set_tests_properties(campaign_${name} PROPERTIES LABELS "${label};integration" TIMEOUT 90)
+endforeach()
+add_test(NAME campaign_h5py_read COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_h5py_read.py
+                                         $<TARGET_FILE:ttlsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(campaign_h5py_read PROPERTIES LABELS integration TIMEOUT 60)

@@ -1,0 +1,60 @@
+# Shared helpers of the shell-driven campaign tests (sourced). Arguments of every test script:
+#   $1 = path of the ttlsim executable, $2 = source tree (for the schema and the comparer).
+set -euo pipefail
+TTLSIM=$1
+SRC=$2
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+PY=/usr/bin/python3
+WORK=$(mktemp -d /tmp/ttlsim-campaign-test.XXXXXX)
+trap 'rm -rf "$WORK"' EXIT
+cd "$WORK"
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+mpi() { local n=$1; shift; mpirun --oversubscribe --bind-to none -np "$n" "$TTLSIM" "$@"; }
+compare() { $PY "$SRC/tests/campaign/compare_results.py" "$1" "$2" "$SRC/results-schema/v1.json"; }
+# Expect a command to fail with a given exit code and a message containing a text.
+expect_fail() {
+  local code=$1 text=$2; shift 2
+  set +e
+  "$@" > out.txt 2> err.txt
+  local rc=$?
+  set -e
+  [ "$rc" -eq "$code" ] || { cat err.txt; fail "'$*' exited $rc, expected $code"; }
+  grep -qF -- "$text" err.txt || { cat err.txt; fail "'$*' did not say: $text"; }
+  echo "ok (exit $rc): $(grep -F -- "$text" err.txt | head -1)"
+}
+# Number of done tasks according to `campaign status --json`.
+done_count() { "$TTLSIM" campaign status "$1" --json 2>/dev/null | $PY -c 'import json,sys; print(json.load(sys.stdin)["done"])' 2>/dev/null || echo 0; }
+wait_done() {  # results min_done timeout_s
+  local t=0
+  while [ "$(done_count "$1")" -lt "$2" ]; do
+    sleep 0.1; t=$((t + 1)); [ $t -lt $(($3 * 10)) ] || fail "timeout waiting for $2 done tasks in $1"
+  done
+}
+# A campaign spec: name seeds sleep_per_simulation [extra TOML]
+write_spec() {
+  cat > "$1" <<TOML
+[campaign]
+name = "test"
+seed = 99
+seeds = $2
+pipeline = "synthetic"
+retries = 1
+progress_interval = 1.0
+
+[base]
+duration = 3600.0
+estimators = ["ls", "tikhonov-fixed"]
+synthetic.samples = 100
+synthetic.sleep = $3
+
+[[grid]]
+key = "dws_noise"
+values = [1e-10, 2e-10, 3e-10]
+
+[[grid]]
+key = "ttl.level"
+values = [0.0, 0.023]
+$4
+TOML
+}
