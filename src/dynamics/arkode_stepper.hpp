@@ -21,7 +21,8 @@ class ArkodeStepper {
   // Advances x from t to t + h under `model` with the inputs `in` held; throws NumericalError on
   // failure. The model is passed per step (not stored), so the owner may be moved freely.
   void step(const SpacecraftDynamics& model, const StepInputs& in, double t, PlantState& x);
-  // Number of right-hand-side evaluations so far (6 per step with the reset).
+  // Number of right-hand-side evaluations so far: 7 per step (the 6 stages, plus the derivative
+  // ERKStep evaluates at the end of each step for its interpolant, which the next reset discards).
   long rhs_evaluations() const;
   double step_size() const { return h_; }
 

@@ -74,6 +74,18 @@ TEST(Integrators, ArkodeSeesAHeldInputChangeAtOnce) {
   EXPECT_EQ(ref.time(), 200.0 / 16.0);
 }
 
+TEST(Integrators, ArkodeEvaluatesSixStagesPlusOneEndOfStepDerivative) {
+  const auto p = representative_parameters();
+  const SpacecraftDynamics model(p);
+  ArkodeStepper stepper(1.0 / 16.0);
+  PlantState x = PlantState::Zero();
+  for (int k = 0; k < 10; ++k) {
+    const double t = k / 16.0;
+    stepper.step(model, SpacecraftDynamics::step_inputs(t, {}, {}, x), t, x);
+  }
+  EXPECT_EQ(stepper.rhs_evaluations(), 70);
+}
+
 TEST(Integrators, PlantsCanBeMovedIntoContainers) {
   // The ARKODE stepper must not keep a pointer into a moved-from plant.
   const auto p = representative_parameters();
