@@ -75,8 +75,8 @@ Coefficients predicted_bias(const BiasK& k, const Coefficients& c) {
       const double tj = c[coeff_index(Side::tx, a, ij)], tk = c[coeff_index(Side::tx, a, ik)];
       const double s1 = rj + rk - tj - tk, s2 = rj - rk - tj + tk, s3 = rj + rk + tj + tk,
                    s4 = rj - rk + tj - tk;
-      b[coeff_index(Side::rx, a, ij)] = kk[0] * s1 + kk[1] * s2 + kk[2] * s3 + kk[3] * s4;
-      b[coeff_index(Side::tx, a, ij)] = -kk[0] * s1 - kk[1] * s2 + kk[2] * s3 + kk[3] * s4;
+      b[coeff_index(Side::rx, a, ij)] = -(kk[0] * s1 + kk[1] * s2 + kk[2] * s3 + kk[3] * s4);
+      b[coeff_index(Side::tx, a, ij)] = -(-kk[0] * s1 - kk[1] * s2 + kk[2] * s3 + kk[3] * s4);
     }
   }
   return b;

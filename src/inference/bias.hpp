@@ -46,8 +46,11 @@ struct BiasK {
 };
 BiasK bias_k(const JitterStats& j);
 
-// Predicted bias of Ĉ for coefficients c (Eqs. bias-general-rx, bias-general-tx): per
-// spacecraft i with MOSAs ij, ik, from C^Rx_ij, C^Rx_ik, C^Tx_ij, C^Tx_ik.
+// Predicted bias E[Ĉ] − C for coefficients c: Eqs. bias-general-rx/tx per spacecraft i with MOSAs
+// ij, ik, from C^Rx_ij, C^Rx_ik, C^Tx_ij, C^Tx_ik, with the OVERALL SIGN REVERSED: with K as
+// printed (positive ratios) the LS fits give bias = −(Eqs. bias-general-rx/tx), the usual
+// attenuation of errors-in-variables LS towards 0 (test BiasMonteCarlo; the paper's sign follows
+// its Ĉ = −(…)⁻¹(…) convention, PHYSICS_NOTES errata).
 Coefficients predicted_bias(const BiasK& k, const Coefficients& c);
 // RMS of the bias for equal coefficients (Results: Inference Results): √(8(K_η3² + K_φ3²))·|C_eq|.
 double equal_bias_rms(const BiasK& k, double level);

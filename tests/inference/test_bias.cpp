@@ -136,8 +136,8 @@ TEST(BiasK, ColouredSeriesAgainstExactAutocorrelations) {
   EXPECT_DOUBLE_EQ(pooled(mix).rho2, -0.25);
 }
 
-// Eqs. bias-general-rx/tx: one unit Rx12η coefficient, and equal coefficients (only K3 survives:
-// 4K_α3·C, whose RMS is √(8(K_η3² + K_φ3²))|C|).
+// Eqs. bias-general-rx/tx (overall sign reversed, see bias.hpp): one unit Rx12η coefficient, and
+// equal coefficients (only K3 survives: −4K_α3·C, whose RMS is √(8(K_η3² + K_φ3²))|C|).
 TEST(BiasPrediction, Equations) {
   BiasK k;
   k.eta = {0.01, 0.02, 0.03, 0.04};
@@ -145,16 +145,16 @@ TEST(BiasPrediction, Equations) {
   Coefficients c{};
   c[coeff_index("Rx12eta")] = 1.0;
   const Coefficients b = predicted_bias(k, c);
-  EXPECT_DOUBLE_EQ(b[coeff_index("Rx12eta")], 0.01 + 0.02 + 0.03 + 0.04);
-  EXPECT_DOUBLE_EQ(b[coeff_index("Rx13eta")], 0.01 - 0.02 + 0.03 - 0.04);
-  EXPECT_DOUBLE_EQ(b[coeff_index("Tx12eta")], -0.01 - 0.02 + 0.03 + 0.04);
-  EXPECT_DOUBLE_EQ(b[coeff_index("Tx13eta")], -0.01 + 0.02 + 0.03 - 0.04);
+  EXPECT_DOUBLE_EQ(b[coeff_index("Rx12eta")], -(0.01 + 0.02 + 0.03 + 0.04));
+  EXPECT_DOUBLE_EQ(b[coeff_index("Rx13eta")], -(0.01 - 0.02 + 0.03 - 0.04));
+  EXPECT_DOUBLE_EQ(b[coeff_index("Tx12eta")], -(-0.01 - 0.02 + 0.03 + 0.04));
+  EXPECT_DOUBLE_EQ(b[coeff_index("Tx13eta")], -(-0.01 + 0.02 + 0.03 - 0.04));
   for (const char* other : {"Rx23eta", "Rx21eta", "Tx31eta", "Rx12phi", "Tx13phi"})
     EXPECT_EQ(b[coeff_index(other)], 0.0) << other;
   const double level = 23e-3;
   const Coefficients be = predicted_bias(k, equal_coefficients(level));
   for (std::size_t q = 0; q < n_coeff; ++q)
-    EXPECT_NEAR(be[q], 4 * (coeff_id(q).angle == Angle::eta ? k.eta[2] : k.phi[2]) * level, 1e-15);
+    EXPECT_NEAR(be[q], -4 * (coeff_id(q).angle == Angle::eta ? k.eta[2] : k.phi[2]) * level, 1e-15);
   EXPECT_NEAR(rms(be), equal_bias_rms(k, level), 1e-15);
   EXPECT_NEAR(equal_bias_rms(k, level), std::sqrt(8 * (0.03 * 0.03 + 0.3 * 0.3)) * level, 1e-15);
 }
