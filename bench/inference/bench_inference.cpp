@@ -6,6 +6,7 @@
 
 #include <memory>
 
+#include "inference/assembly.hpp"
 #include "inference/bias.hpp"
 #include "inference/diagnostics.hpp"
 #include "inference/estimators.hpp"
@@ -94,6 +95,19 @@ void BM_SubtractionResidualSetup(benchmark::State& st) {
         SubtractionResidual(std::span<const tdi::Michelson>(d.cols.data(), n_coeff), lp, d.seg));
 }
 BENCHMARK(BM_SubtractionResidualSetup)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// assemble(): DWS and true-rate regressors and the readout through one TDI call, filtering,
+// QR, projections and the residual setup — the whole fixed inference cost of one simulation.
+void BM_AssembleOneDay(benchmark::State& st) {
+  Day& d = day();
+  FitInputs in;
+  in.dws = &d.rates;
+  in.truth = &d.rates;
+  in.delays = &d.d;
+  in.readout = tdi::inputs_of(d.readout);
+  for (auto _ : st) benchmark::DoNotOptimize(assemble(in));
+}
+BENCHMARK(BM_AssembleOneDay)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // Everything one more coefficient set costs once the simulation is analysed.
 void BM_ExtraCoefficientSet(benchmark::State& st) {

@@ -17,7 +17,9 @@ Segment plan_segment(const FilterSpec& spec, std::size_t n, double fs, double t_
   if (!(fs > 0.0)) throw InputError("filter: sampling frequency must be > 0");
   if (!(spec.margin >= 0.0) || !std::isfinite(spec.margin))
     throw InputError("filter.margin: must be finite and >= 0 s, got " + seconds(spec.margin));
-  valid = dsp::intersect(valid, {0, n});
+  if (!(spec.transient >= 0.0) || !std::isfinite(spec.transient))
+    throw InputError("filter.transient: must be finite and >= 0 s, got " + seconds(spec.transient));
+  valid = dsp::intersect(valid, {static_cast<std::size_t>(std::ceil(spec.transient * fs - 1e-9)), n});
   const auto m = static_cast<std::size_t>(std::ceil(spec.margin * fs - 1e-9));
   Segment s;
   if (!spec.window) {

@@ -28,6 +28,7 @@ struct FilterSpec {
   double f_high = 70e-3;           // [Hz]
   bool zero_phase = true;          // sosfiltfilt (forward-backward); false: one causal pass (sosfilt)
   double margin = margin_default;  // [s] cropped at each end of the filtered segment
+  double transient = 0.0;  // [s] closed-loop start-up discarded (from sample 0) before any margin/window
   std::optional<FitWindow> window;
 };
 

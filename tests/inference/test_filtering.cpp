@@ -28,6 +28,20 @@ TEST(Segment, DefaultMarginsCropTheValidRange) {
   EXPECT_EQ(m.fit_last, 7000u);
 }
 
+TEST(Segment, StartupTransientIsDiscardedFirst) {
+  FilterSpec spec;
+  spec.transient = 500.0;
+  const Segment s = plan_segment(spec, 20000, fs, 0.0, {100, 20000});
+  EXPECT_EQ(s.filter_first, 2000u);
+  EXPECT_EQ(s.fit_first, 6000u);
+  spec.window = FitWindow{1400.0, 2000.0};  // 1400 − 1000 s margin < 500 s transient
+  EXPECT_THROW(plan_segment(spec, 20000, fs, 0.0, {0, 20000}), InputError);
+  spec.window = FitWindow{1500.0, 2000.0};
+  EXPECT_EQ(plan_segment(spec, 20000, fs, 0.0, {0, 20000}).filter_first, 2000u);
+  spec.transient = -1.0;
+  EXPECT_THROW(plan_segment(spec, 20000, fs, 0.0, {0, 20000}), InputError);
+}
+
 TEST(Segment, ExplicitWindowInOutputTime) {
   FilterSpec spec;
   spec.window = FitWindow{1500.0, 1800.0};
