@@ -81,11 +81,12 @@ PlantState SpacecraftDynamics::derivative(const StepInputs& in, double t, const 
   sc_velocity(dx) = t_bo.transpose() * f_sc / p_.spacecraft.mass - 2.0 * omega_o.cross(v) -
                     omega_o.cross(omega_o.cross(r)) - in.omega_dot_O.cross(r);
 
-  // MOSAs, Eq. (eom-mosa-attitude): the B rate and the orbital rate, both rotated into H_i.
+  // MOSAs, Eq. (eom-mosa-attitude): its three gyroscopic terms all cross I_mo ω_Hi, so they are
+  // summed as (ω_Hi + T_HiB ω_B/O + T_HiB Ω) × I_mo ω_Hi.
   for (std::size_t i = 0; i < n_mosa_per_sc; ++i) {
     const Vec3 wm = mosa_omega(x, i);
     const Vec3 i_wm = i_mo * wm;
-    const Vec3 gyro = wm.cross(i_wm) + (t_hb[i] * w).cross(i_wm) + (t_hb[i] * big_omega).cross(i_wm);
+    const Vec3 gyro = (wm + t_hb[i] * (w + big_omega)).cross(i_wm);
     mosa_alpha(dx, i) = cardan_rates(sc[3 + 3 * i], sc[4 + 3 * i], wm);
     mosa_omega(dx, i) = inv_i_mo_ * (in.act.mosa_torque[i] - gyro);
   }
