@@ -4,6 +4,7 @@
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -240,6 +241,14 @@ std::deque<std::pair<std::size_t, std::vector<std::size_t>>> pending_units(const
   return q;
 }
 
+// CPU seconds (user + system) this process has used: shows that rank 0's polling is cheap.
+double cpu_seconds() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+}
+
 void worker_loop(const Plan& plan, const CampaignSpec& spec, int run, int rank, spdlog::logger& log) {
   const TaskPipeline& pipe = spec.task_pipeline();
   const ExecuteOptions eo{spec.retries, spec.time_budget, run, rank};
@@ -261,6 +270,7 @@ void worker_loop(const Plan& plan, const CampaignSpec& spec, int run, int rank, 
     send_text(out.dump(), 0, tag_result);
     log.info("unit {} finished", unit);
   }
+  log.info("rank {} stopping: {:.3f} s CPU used", rank, cpu_seconds());
 }
 
 }  // namespace
@@ -403,21 +413,30 @@ void run_campaign(const RunOptions& opt) {
         log_progress(*log, c, false, spec->progress_interval);
         continue;
       }
-      if (st.MPI_TAG == tag_result) {
-        std::vector<TaskRecord> recs;
-        for (const auto& j : nlohmann::json::parse(msg)) recs.push_back(record_from_json(j));
-        for (const auto& r : recs)
-          if (r.status == TaskStatus::failed)
-            log->warn("task {} failed on rank {}: {}", r.task_id, st.MPI_SOURCE, r.error);
-        count(c, recs);
-        store(jc, *journal, std::move(recs));
-        busy.erase(st.MPI_SOURCE);
-      }
-      idle.insert(st.MPI_SOURCE);
+      // Group commit: every message already waiting is taken, then one journal write and one
+      // fsync cover all their records (an fsync costs milliseconds; at scale results arrive in bursts).
+      std::vector<TaskRecord> recs;
+      do {
+        if (st.MPI_TAG == tag_result) {
+          for (const auto& j : nlohmann::json::parse(msg)) {
+            recs.push_back(record_from_json(j));
+            if (recs.back().status == TaskStatus::failed)
+              log->warn("task {} failed on rank {}: {}", recs.back().task_id, st.MPI_SOURCE,
+                        recs.back().error);
+          }
+          busy.erase(st.MPI_SOURCE);
+        }
+        idle.insert(st.MPI_SOURCE);
+      } while (try_receive(MPI_ANY_SOURCE, MPI_ANY_TAG, st, msg));
+      count(c, recs);
+      if (!recs.empty()) store(jc, *journal, std::move(recs));
       log_progress(*log, c, false, spec->progress_interval);
     }
   }
   log_progress(*log, c, true, spec->progress_interval);
+  const double wall = std::chrono::duration<double>(Clock::now() - c.start).count();
+  log->info("rank 0 scheduling: {:.3f} s CPU in {:.3f} s wall for {} tasks", cpu_seconds(), wall,
+            c.finished_this_run);
 
   RunInfo info;
   info.started_utc = jc.runs.front().value("time", started);
