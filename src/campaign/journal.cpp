@@ -94,6 +94,13 @@ ResultsLock::ResultsLock(const std::string& results_path) {
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) throw InputError(path + ": cannot create the lock file: " + std::strerror(errno));
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    if (errno != EWOULDBLOCK) {
+      const std::string why = std::strerror(errno);
+      ::close(fd_);
+      fd_ = -1;
+      throw InputError(path + ": cannot lock: " + why +
+                       " (the file system does not support flock; on Lustre mount with -o flock)");
+    }
     std::string holder(256, '\0');
     const ssize_t n = ::pread(fd_, holder.data(), holder.size(), 0);
     holder.resize(n > 0 ? static_cast<std::size_t>(n) : 0);
