@@ -4,6 +4,7 @@ add_executable(ttlsim ${TTLSIM_APP_SOURCES})
 target_include_directories(ttlsim PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(ttlsim PRIVATE ttlsim::core ttlsim::io ttlsim::dsp CLI11::CLI11 spdlog::spdlog ttlsim_hdf5 SUNDIALS::arkode_shared
                                      PkgConfig::FFTW3 ttlsim_options)
+target_link_libraries(ttlsim PRIVATE ttlsim::tdi ttlsim::io)
 target_link_libraries(ttlsim PRIVATE ttlsim::campaign)
 execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse --short=12 HEAD OUTPUT_VARIABLE TTLSIM_GIT_REV
                 OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)

@@ -11,6 +11,7 @@
 
 #include "tdi/delays.hpp"
 #include "tdi/michelson.hpp"
+#include "tdi/michelson_response.hpp"
 
 namespace ttlsim::tdi {
 namespace {
@@ -28,22 +29,7 @@ Delays constant_delays(const PerMosa<double>& tau, std::size_t n) {
   return d;
 }
 
-// Response of Michelson variable `var` (0 = X, 1 = Y, 2 = Z) to η_link = e^{iωt}, derived from
-// Eq. def-tdi-operator for constant delays (operators commute): with i the variable's spacecraft
-// (X: 1), j = i+1, k = i+2 (cyclic), Ā = e^{−iω(τ_ij+τ_ji)}, B̄ = e^{−iω(τ_ik+τ_ki)}:
-//   1 − D_iji − D_ijiki + D_ikijiji = (1 − Ā)(1 − ĀB̄)  acting on η_ik + D_ik η_ki,
-//   1 − D_iki − D_ikiji + D_ijikiki = (1 − B̄)(1 − ĀB̄)  acting on −(η_ij + D_ij η_ji).
-cplx response(int var, Mosa link, const PerMosa<double>& tau, double omega) {
-  const int i = var + 1, j = i % 3 + 1, k = j % 3 + 1;
-  auto D = [&](int a, int b) { return std::exp(cplx(0, -omega * tau[mosa_of(a, b)])); };
-  const cplx A = D(i, j) * D(j, i), B = D(i, k) * D(k, i);
-  const cplx pk = (1.0 - A) * (1.0 - A * B), pj = (1.0 - B) * (1.0 - A * B);
-  if (link == mosa_of(i, k)) return pk;
-  if (link == mosa_of(k, i)) return pk * D(i, k);
-  if (link == mosa_of(i, j)) return -pj;
-  if (link == mosa_of(j, i)) return -pj * D(i, j);
-  return 0.0;
-}
+using testing::michelson_response;
 
 double transfer_error(const PerMosa<double>& tau, double f) {
   const std::size_t n = 2000;
@@ -59,7 +45,7 @@ double transfer_error(const PerMosa<double>& tau, double f) {
     EXPECT_GT(m.last_valid - m.first_valid, n - 300);
     const std::vector<double>* out[3] = {&m.x, &m.y, &m.z};
     for (int var = 0; var < 3; ++var) {
-      const cplx h = response(var, src, tau, omega);
+      const cplx h = michelson_response(var, src, tau, omega);
       for (std::size_t k = m.first_valid; k < m.last_valid; ++k) {
         const double expect = std::real(h * std::exp(cplx(0, omega * static_cast<double>(k) / fs + phase)));
         worst = std::max(worst, std::abs((*out[var])[k] - expect));
