@@ -13,3 +13,11 @@ if(NOT TTLSIM_GIT_REV)
 endif()
 target_compile_definitions(ttlsim PRIVATE TTLSIM_VERSION="${PROJECT_VERSION}" TTLSIM_GIT_REV="${TTLSIM_GIT_REV}"
   TTLSIM_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}" TTLSIM_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+# The SLURM batch template is compiled in, so `ttlsim slurm submit` needs no installed files.
+set(TTLSIM_SLURM_TEMPLATE ${PROJECT_SOURCE_DIR}/slurm/campaign.sbatch)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TTLSIM_SLURM_TEMPLATE})
+file(READ ${TTLSIM_SLURM_TEMPLATE} TTLSIM_SLURM_TEMPLATE_TEXT)
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/app/slurm_template.hpp
+     CONTENT "#pragma once\n// Generated from slurm/campaign.sbatch by src/app/CMakeLists.txt.\nnamespace ttlsim::app {\ninline constexpr const char* slurm_template_text = R\"ttlsim_sbatch(@TTLSIM_SLURM_TEMPLATE_TEXT@)ttlsim_sbatch\";\n}\n"
+     @ONLY)
+target_include_directories(ttlsim PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "app/slurm_jobs.hpp"
 #include "campaign/campaign_spec.hpp"
 #include "campaign/plan.hpp"
 #include "campaign/runner.hpp"
@@ -127,7 +128,10 @@ void register_campaign(CLI::App& app) {
   static bool status_json = false;
   status->add_option("RESULTS", status_file, "Results file given to --out")->required();
   status->add_flag("--json", status_json, "One JSON object on stdout");
-  status->callback([] { campaign::print_status(status_file, status_json, std::cout); });
+  status->callback([] {
+    campaign::print_status(status_file, status_json, std::cout);
+    if (!status_json) print_slurm_jobs(status_file, std::cout);  // docs/slurm.md, "Reading status"
+  });
 
   auto* exp = cmd->add_subcommand("export", "Export per-task results as CSV");
   static std::string export_file, export_out;

@@ -1,0 +1,278 @@
+// `ttlsim slurm submit|jobs`: validate a campaign spec, render slurm/campaign.sbatch and queue it
+// with sbatch; list the campaign's jobs (docs/slurm.md).
+#include <spdlog/spdlog.h>
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <regex>
+#include <sstream>
+
+#include "app/commands.hpp"
+#include "app/slurm_jobs.hpp"
+#include "app/slurm_template.hpp"
+#include "campaign/campaign_spec.hpp"
+#include "campaign/journal.hpp"
+#include "campaign/plan.hpp"
+#include "core/error.hpp"
+
+namespace ttlsim::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct SubmitOptions {
+  std::string spec, out, time = "01:00:00", partition, account, launcher = "srun", template_path, site_setup,
+                         job_name;
+  int nodes = 1, ntasks = 2, max_chain = 10, drain_seconds = 300;
+  bool resume = false, dry_run = false;
+};
+
+// SLURM time limit [D-]HH:MM:SS in seconds, rounded up to whole minutes as SLURM does.
+long time_limit_seconds(const std::string& t) {
+  static const std::regex re(R"(^(?:(\d+)-)?(\d{1,2}):(\d{2}):(\d{2})$)");
+  std::smatch m;
+  if (!std::regex_match(t, m, re) || std::stoi(m[3]) > 59 || std::stoi(m[4]) > 59 ||
+      (m[1].matched && std::stoi(m[2]) > 23))
+    throw InputError("--time '" + t + "': expected HH:MM:SS or D-HH:MM:SS (minutes and seconds 0-59)");
+  const long days = m[1].matched ? std::stol(m[1]) : 0;
+  const long s = ((days * 24 + std::stol(m[2])) * 60 + std::stol(m[3])) * 60 + std::stol(m[4]);
+  if (s <= 0) throw InputError("--time '" + t + "': must be positive");
+  if (s % 60 != 0)
+    spdlog::warn("--time {}: SLURM time limits are whole minutes; the job gets {} min", t, (s + 59) / 60);
+  return (s + 59) / 60 * 60;
+}
+
+// A path inside a #SBATCH line and a shell assignment: no whitespace (sbatch splits options on
+// it) and no '%' (sbatch expands %j etc. in --output).
+void check_path(const std::string& path, const std::string& what) {
+  if (path.find_first_of(" \t\n\r%'\"\\") != std::string::npos)
+    throw InputError(what + " '" + path +
+                     "': paths with whitespace, quotes, backslashes or '%' are not supported in "
+                     "batch scripts");
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string read_text(const std::string& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(what + " '" + path + "': cannot read");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string job_name_for(const std::string& campaign_name) {
+  std::string n = "ttlsim-";
+  for (char c : campaign_name)
+    n += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
+  return n.substr(0, 64);
+}
+
+std::string render(std::string text, const std::map<std::string, std::string>& values,
+                   const std::string& source) {
+  for (const auto& [key, value] : values) {
+    const std::string token = "{{" + key + "}}";
+    for (std::size_t at = text.find(token); at != std::string::npos; at = text.find(token, at + value.size()))
+      text.replace(at, token.size(), value);
+  }
+  if (const auto at = text.find("{{"); at != std::string::npos) {
+    const auto line = std::count(text.begin(), text.begin() + static_cast<long>(at), '\n') + 1;
+    throw InputError(
+        source + ":" + std::to_string(line) + ": unknown placeholder " +
+        text.substr(at, text.find("}}", at) == std::string::npos ? 2 : text.find("}}", at) + 2 - at) +
+        " (known: JOB_NAME NODES NTASKS TIME DRAIN_SECONDS PARTITION_LINE ACCOUNT_LINE TTLSIM SPEC OUT "
+        "STATE_DIR SCRIPT MAX_CHAIN FIRST_RESUMES SITE_SETUP LAUNCH)");
+  }
+  return text;
+}
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+void submit(const SubmitOptions& o) {
+  // Everything is checked before anything is written or queued.
+  const auto spec = campaign::read_campaign_spec(o.spec);
+  const auto plan = campaign::make_plan(spec);
+  if (plan.tasks.empty()) throw InputError(o.spec + ": the campaign has no tasks");
+
+  if (o.nodes < 1) throw InputError("--nodes " + std::to_string(o.nodes) + ": must be ≥ 1");
+  if (o.ntasks < o.nodes)
+    throw InputError("--ntasks " + std::to_string(o.ntasks) +
+                     ": counts every MPI rank (rank 0 included) and must be ≥ "
+                     "--nodes (" +
+                     std::to_string(o.nodes) + ")");
+  if (o.max_chain < 1) throw InputError("--max-chain " + std::to_string(o.max_chain) + ": must be ≥ 1");
+  if (o.drain_seconds < 1 || o.drain_seconds > 65535)
+    throw InputError("--drain-seconds " + std::to_string(o.drain_seconds) + ": must be in [1, 65535]");
+  const long limit = time_limit_seconds(o.time);
+  if (limit <= o.drain_seconds + 60)
+    throw InputError(
+        "--time " + o.time + " with --drain-seconds " + std::to_string(o.drain_seconds) +
+        ": SLURM may send USR1 up to drain-seconds + 60 s before the limit, leaving no working time; "
+        "need a time limit above " +
+        std::to_string(o.drain_seconds + 60) + " s");
+  std::string launch;
+  if (o.launcher == "srun")
+    launch = "srun --mpi=pmix";
+  else if (o.launcher == "mpirun")
+    launch = "mpirun --bind-to none";
+  else
+    throw InputError("--launcher '" + o.launcher + "': allowed values are srun (srun --mpi=pmix) and mpirun");
+  double longest_unit = 0;
+  for (const auto& u : plan.units) longest_unit = std::max(longest_unit, u.cost_seconds);
+  if (longest_unit > o.drain_seconds)
+    spdlog::warn(
+        "the longest work unit is estimated at {:.0f} s, more than --drain-seconds {}: a drain may not end "
+        "before the time limit (the job then stops its runner on TERM and still chains)",
+        longest_unit, o.drain_seconds);
+
+  const fs::path out = fs::absolute(o.out).lexically_normal();
+  check_path(out.string(), "--out");
+  if (!fs::is_directory(out.parent_path()))
+    throw InputError("--out " + o.out + ": folder " + out.parent_path().string() + " does not exist");
+  const std::string journal = campaign::journal_path(out.string());
+  if (!o.resume && (fs::exists(out) || fs::exists(journal)))
+    throw InputError("--out " + o.out + ": a campaign already exists there (" +
+                     (fs::exists(out) ? out.string() : journal) + "); add --resume to continue it");
+  if (o.resume && !fs::exists(journal))
+    throw InputError("--resume: " + journal + " does not exist; nothing to resume (omit --resume to start)");
+  for (const auto& j : campaign_slurm_jobs(out.string()))
+    if (slurm_job_active(j.state))
+      throw InputError("--out " + o.out + ": job " + j.id + " of this campaign is " + j.state +
+                       "; wait for it to end or scancel it before submitting again");
+
+  const std::string tmpl_source =
+      o.template_path.empty() ? "slurm/campaign.sbatch (built in)" : o.template_path;
+  const std::string tmpl =
+      o.template_path.empty() ? std::string(slurm_template_text) : read_text(o.template_path, "--template");
+  const std::string setup = o.site_setup.empty()
+                                ? "# (none: `ttlsim slurm submit --site-setup FILE` puts FILE's lines here)"
+                                : read_text(o.site_setup, "--site-setup");
+
+  const fs::path state = slurm_state_dir(out.string());
+  int k = 1;
+  if (fs::is_directory(state))
+    for (const auto& e : fs::directory_iterator(state))
+      if (e.path().extension() == ".sbatch") ++k;
+  const fs::path script = state / ("campaign-" + std::to_string(k) + ".sbatch");
+  const fs::path spec_copy = state / ("campaign-" + std::to_string(k) + ".toml");
+  const fs::path exe = fs::read_symlink("/proc/self/exe");
+  check_path(exe.string(), "ttlsim executable");
+  if (!o.partition.empty()) check_path(o.partition, "--partition");
+  if (!o.account.empty()) check_path(o.account, "--account");
+
+  const std::string text =
+      render(tmpl,
+             {{"JOB_NAME", o.job_name.empty() ? job_name_for(spec.name) : o.job_name},
+              {"NODES", std::to_string(o.nodes)},
+              {"NTASKS", std::to_string(o.ntasks)},
+              {"TIME", o.time},
+              {"DRAIN_SECONDS", std::to_string(o.drain_seconds)},
+              {"PARTITION_LINE", o.partition.empty() ? "# (no --partition: the cluster's default)"
+                                                     : "#SBATCH --partition=" + o.partition},
+              {"ACCOUNT_LINE",
+               o.account.empty() ? "# (no --account: the user's default)" : "#SBATCH --account=" + o.account},
+              {"TTLSIM", shell_quote(exe.string())},
+              {"SPEC", shell_quote(spec_copy.string())},
+              {"OUT", shell_quote(out.string())},
+              {"STATE_DIR", state.string()},
+              {"SCRIPT", shell_quote(script.string())},
+              {"MAX_CHAIN", std::to_string(o.max_chain)},
+              {"FIRST_RESUMES", o.resume ? "1" : "0"},
+              {"SITE_SETUP", setup},
+              {"LAUNCH", launch}},
+             tmpl_source);
+  if (o.dry_run) {
+    std::cout << text;
+    return;
+  }
+
+  fs::create_directories(state);
+  {
+    std::ofstream s(spec_copy, std::ios::binary);
+    s << spec.text;
+    std::ofstream b(script, std::ios::binary);
+    b << text;
+    if (!s || !b) throw InputError(state.string() + ": cannot write the job script and spec copy");
+  }
+  fs::permissions(script, fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add);
+
+  const auto r = run_command({"sbatch", "--parsable", script.string(), "1"});
+  std::string id = r.out.substr(0, r.out.find_first_of(";\n"));
+  if (r.exit_code != 0 || id.empty() || id.find_first_not_of("0123456789") != std::string::npos)
+    throw InputError("sbatch refused " + script.string() + " (exit " + std::to_string(r.exit_code) +
+                     "): " + r.err + r.out);
+  std::ofstream(state / "jobs", std::ios::app) << id << " 1 " << utc_now() << " " << script.string() << "\n";
+  spdlog::info(
+      "submitted job {} for campaign '{}' ({} tasks, {} rank(s), time limit {}, drain at {} s, up to {} "
+      "chained job(s)); output in {}/job-{}.out",
+      id, spec.name, plan.tasks.size(), o.ntasks, o.time, o.drain_seconds, o.max_chain, state.string(), id);
+  std::cout << id << "\n";
+}
+
+}  // namespace
+
+void register_slurm(CLI::App& app) {
+  auto* cmd = app.add_subcommand("slurm", "Run campaigns as SLURM batch jobs (docs/slurm.md)");
+  cmd->require_subcommand(1);
+
+  auto* sub = cmd->add_subcommand(
+      "submit",
+      "Validate a campaign spec, render the batch script and queue it with sbatch; prints the job id");
+  static SubmitOptions o;
+  sub->add_option("SPEC", o.spec, "Campaign spec (TOML); checked before anything is queued")->required();
+  sub->add_option("--out", o.out,
+                  "Results file (HDF5); RESULTS.slurm/ beside it keeps scripts, outputs, jobs")
+      ->required();
+  sub->add_option("--nodes", o.nodes, "Nodes")->capture_default_str();
+  sub->add_option("--ntasks", o.ntasks, "MPI ranks in all, rank 0 (the scheduler) included")
+      ->capture_default_str();
+  sub->add_option("--time", o.time, "Time limit per job, HH:MM:SS or D-HH:MM:SS (whole minutes)")
+      ->capture_default_str();
+  sub->add_option("--partition", o.partition, "Partition (default: the cluster's)");
+  sub->add_option("--account", o.account, "Account (default: the user's)");
+  sub->add_option("--max-chain", o.max_chain, "At most this many jobs in a chain, the first included")
+      ->capture_default_str();
+  sub->add_option(
+         "--drain-seconds", o.drain_seconds,
+         "USR1 lead before the time limit (--signal=B:USR1@S; may come up to 60 s earlier); longer than "
+         "the longest task")
+      ->capture_default_str();
+  sub->add_option("--launcher", o.launcher,
+                  "srun (srun --mpi=pmix) or mpirun (Open MPI's, inside the allocation)")
+      ->capture_default_str();
+  sub->add_option("--template", o.template_path, "Batch template to render instead of the built-in one");
+  sub->add_option("--site-setup", o.site_setup,
+                  "File of shell lines (module load ...) put in the script's setup block");
+  sub->add_option("--job-name", o.job_name, "Job name (default: ttlsim-<campaign name>)");
+  sub->add_flag("--resume", o.resume, "The first job resumes (or extends) the campaign already in --out");
+  sub->add_flag("--dry-run", o.dry_run, "Print the rendered batch script; write and queue nothing");
+  sub->callback([] { submit(o); });
+
+  auto* jobs = cmd->add_subcommand("jobs", "List a campaign's SLURM jobs with their squeue state");
+  static std::string jobs_results;
+  jobs->add_option("RESULTS", jobs_results, "Results file given to --out")->required();
+  jobs->callback([] {
+    const std::string path = fs::absolute(jobs_results).lexically_normal().string();
+    if (campaign_slurm_jobs(path).empty())
+      std::cout << "no SLURM jobs recorded in " << slurm_state_dir(path) << "/jobs\n";
+    else
+      print_slurm_jobs(path, std::cout);
+  });
+}
+
+}  // namespace ttlsim::app
