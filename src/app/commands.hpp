@@ -8,6 +8,7 @@ void register_version(CLI::App& app);
 void register_psd(CLI::App& app);
 void register_slurm(CLI::App& app);
 void register_tdi(CLI::App& app);
+void register_instrument(CLI::App& app);
 void register_campaign(CLI::App& app);
 void register_validate(CLI::App& app);
 

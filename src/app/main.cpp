@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   ttlsim::app::register_psd(app);
   ttlsim::app::register_slurm(app);
   ttlsim::app::register_tdi(app);
+  ttlsim::app::register_instrument(app);
 
   auto logger = spdlog::stderr_color_mt("ttlsim");
   spdlog::set_default_logger(logger);
