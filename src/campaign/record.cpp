@@ -61,6 +61,9 @@ nlohmann::json to_json(const TaskRecord& r) {
                    {"cond", num(e.condition_number)}});
   }
   j["estimators"] = est;
+  auto timing = nlohmann::json::object();
+  for (const auto& [stage, seconds] : t.timing) timing[stage] = seconds;
+  j["timing"] = timing;
   return j;
 }
 
@@ -96,6 +99,8 @@ TaskRecord record_from_json(const nlohmann::json& j) {
     x.condition_number = get_num(e.at("cond"));
     t.estimators.push_back(std::move(x));
   }
+  for (const auto& [stage, seconds] : j.at("timing").items())
+    t.timing.emplace_back(stage, seconds.get<double>());
   return r;
 }
 

@@ -237,6 +237,7 @@ pipeline::TaskResult SyntheticPipeline::analyse(const Simulation& simulation,
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(ata, Eigen::EigenvaluesOnly);
   const double c_norm = c.norm() / std::sqrt(24.0);
 
+  const auto t_fit = std::chrono::steady_clock::now();
   for (const auto& name : std::get<std::vector<std::string>>(v.at("estimators"))) {
     pipeline::EstimatorResult e;
     e.name = name;
@@ -259,6 +260,8 @@ pipeline::TaskResult SyntheticPipeline::analyse(const Simulation& simulation,
     e.condition_number = (ev.maxCoeff() + 3.0 * n * e.lambda) / (ev.minCoeff() + 3.0 * n * e.lambda);
     r.estimators.push_back(e);
   }
+  r.timing.emplace_back("fit",
+                        std::chrono::duration<double>(std::chrono::steady_clock::now() - t_fit).count());
   // DWS-channel correlations of the synthetic regressors (first 12 columns).
   const Eigen::MatrixXd x = sim.a.leftCols(12).rowwise() - sim.a.leftCols(12).colwise().mean();
   const Eigen::MatrixXd cov = x.transpose() * x;

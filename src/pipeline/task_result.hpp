@@ -56,7 +56,8 @@ struct TaskResult {
   double sigma_inst = not_available;       // instrument noise level of the no-TTL readout, Hz (App. D)
   double subtraction_rms = not_available;  // RMS of the TTL subtraction residual (ĉ vs c), Hz
   double subtraction_max = not_available;  // max |residual|, Hz
-  // Wall-clock seconds per stage ("simulate", "analyse", ...): provenance, never compared.
+  // Wall-clock seconds per stage of analyse() (e.g. "tdi", "fit"): provenance, kept in the campaign
+  // journal (not in the results file, never compared).
   std::vector<std::pair<std::string, double>> timing;
 };
 

@@ -36,4 +36,19 @@ assert len(counts) == 24 and max(counts.values()) == 1, counts
 print(f"run-1 tasks {(run == 1).sum()}, run-2 tasks {(run == 2).sum()}, attempts {np.bincount(attempts)}")
 assert f.attrs["runs"] == 2 and f.attrs["complete"] == 1
 PY
+
+# SIGTERM ends at once (no drain); --resume completes the campaign with equal results.
+setsid mpirun --oversubscribe --bind-to none -np 3 "$TTLSIM" campaign run spec.toml --out t.h5 2> term1.log &
+JOB=$!
+wait_done t.h5 4 60
+kill -TERM "$JOB"
+set +e
+wait "$JOB"
+RC=$?
+set -e
+[ "$RC" -ne 0 ] || fail "SIGTERM'd run exited 0"
+grep -q "draining" term1.log && fail "SIGTERM must not drain"
+mpi 3 campaign run spec.toml --out t.h5 --resume 2> term2.log
+compare ref.h5 t.h5
+grep -q '"fit"' t.h5.journal || fail "pipeline stage timings missing from the journal"
 echo PASS
