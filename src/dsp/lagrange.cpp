@@ -234,6 +234,13 @@ void accumulate_impl(std::size_t n, double fs, int order, bool constant, ShiftOf
 
 }  // namespace
 
+std::int64_t stencil_start(std::size_t k, double shift_seconds, double fs, int order) {
+  std::int64_t start = 0;
+  double mu = 0.0;
+  locate(k, fs * shift_seconds, (order - 1) / 2, start, mu);
+  return start;
+}
+
 ValidRange shift_valid(std::span<const double> shift_seconds, double fs, int order) {
   check_lagrange_order(order);
   const std::size_t n = shift_seconds.size();

@@ -51,6 +51,9 @@ struct ShiftTarget {
   double factor;
 };
 
+// Index of the first stencil sample of output sample k for the shift s [s] at fs.
+std::int64_t stencil_start(std::size_t k, double shift_seconds, double fs, int order);
+
 // Valid samples of a shift series s_k [s] at fs for a stencil of `order`: the first contiguous
 // run of samples whose stencil lies inside [0, n).
 ValidRange shift_valid(std::span<const double> shift_seconds, double fs, int order);

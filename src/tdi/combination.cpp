@@ -1,8 +1,12 @@
 #include "tdi/combination.hpp"
 
+#include <sys/mman.h>
+
 #include <algorithm>
+#include <cstdlib>
 #include <functional>
 #include <map>
+#include <new>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -43,9 +47,25 @@ Combination delayed(const Chain& c, Combination a) {
   return a.simplify();
 }
 
+namespace {
+// n doubles, 2 MiB aligned, advised to use transparent huge pages where the kernel has them.
+double* allocate_storage(std::size_t n) {
+  constexpr std::size_t huge = std::size_t{2} << 20;
+  const std::size_t bytes = std::max<std::size_t>(huge, (n * sizeof(double) + huge - 1) / huge * huge);
+  void* p = std::aligned_alloc(huge, bytes);
+  if (!p) throw std::bad_alloc();
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  madvise(p, bytes, MADV_HUGEPAGE);  // advice only: without huge pages nothing changes but speed
+#endif
+  return static_cast<double*>(p);
+}
+}  // namespace
+
+void PreparedCombination::FreeStorage::operator()(double* p) const { std::free(p); }
+
 PreparedCombination::PreparedCombination(std::vector<Combination> outputs, const Delays& d,
                                          const Options& opt)
-    : n_(d.size()), order_(opt.data_order), outputs_(std::move(outputs)) {
+    : n_(d.size()), fs_(d.fs), order_(opt.data_order), outputs_(std::move(outputs)) {
   dsp::check_lagrange_order(opt.data_order);
   dsp::check_lagrange_order(opt.delay_order);
   std::map<Chain, std::vector<Use>> by_chain;  // sorted: a prefix comes before its extensions
@@ -54,9 +74,17 @@ PreparedCombination::PreparedCombination(std::vector<Combination> outputs, const
     n_inputs_ = std::max(n_inputs_, outputs_[o].n_inputs());
     for (const Term& t : outputs_[o].terms) by_chain[t.chain].push_back({o, t.input, t.factor});
   }
-  // Depth-first over the tree of chain prefixes: a shared prefix (Ḋ_121 inside Ḋ_12131 …) is
-  // interpolated once, and a node's shift moves into its prepared chain after its children used it.
-  std::map<Chain, PreparedChain> prepared;
+  // Slots for the shift and Doppler series of every non-identity chain.
+  std::map<Chain, std::size_t> slot;
+  for (const auto& [c, u] : by_chain)
+    if (!c.empty()) slot.emplace(c, slot.size());
+  storage_.reset(allocate_storage(2 * slot.size() * n_));
+  auto series = [&](std::size_t s, std::size_t which) {
+    return std::span<double>(storage_.get() + (2 * s + which) * n_, n_);
+  };
+
+  // Depth-first over the tree of chain prefixes: each prefix (Ḋ_121 inside Ḋ_12131 …) is
+  // interpolated once; prefixes that are not themselves terms live in temporary series.
   auto children = [&](const Chain& prefix) {
     std::vector<Mosa> next;
     for (const auto& [c, u] : by_chain)
@@ -65,40 +93,56 @@ PreparedCombination::PreparedCombination(std::vector<Combination> outputs, const
         next.push_back(c[prefix.size()]);
     return next;
   };
-  std::function<void(const Chain&, ChainShift)> visit = [&](const Chain& prefix, ChainShift s) {
-    for (Mosa l : children(prefix)) {
-      Chain child = prefix;
-      child.push_back(l);
-      visit(child, extend(d, s, l, opt));
-    }
-    if (!by_chain.contains(prefix)) return;
-    PreparedChain pc;
-    pc.chain = prefix;
-    pc.stencil.emplace(d.fs, std::move(s.shift), opt.data_order);
-    pc.doppler = std::move(s.doppler);
-    pc.valid = dsp::intersect(s.valid, pc.stencil->valid());
-    prepared.emplace(prefix, std::move(pc));
-  };
-  for (Mosa root : children({})) visit({root}, chain_shift(d, {root}, opt));
+  std::map<Chain, dsp::ValidRange> delay_valid;
+  std::function<void(const Chain&, std::span<const double>, std::span<const double>, dsp::ValidRange)> visit =
+      [&](const Chain& parent, std::span<const double> shift, std::span<const double> doppler,
+          dsp::ValidRange valid) {
+        for (Mosa l : children(parent)) {
+          Chain c = parent;
+          c.push_back(l);
+          std::vector<double> tmp_shift, tmp_doppler;
+          std::span<double> s_out, d_out;
+          if (slot.contains(c)) {
+            s_out = series(slot.at(c), 0);
+            d_out = series(slot.at(c), 1);
+          } else {
+            tmp_shift.resize(n_);
+            tmp_doppler.resize(n_);
+            s_out = tmp_shift;
+            d_out = tmp_doppler;
+          }
+          const dsp::ValidRange v = parent.empty()
+                                        ? first_link_into(d, l, s_out, d_out, opt)
+                                        : extend_into(d, shift, doppler, valid, l, s_out, d_out, opt);
+          delay_valid[c] = v;
+          visit(c, s_out, d_out, v);
+        }
+      };
+  visit({}, {}, {}, {0, n_});
   for (auto& [c, uses] : by_chain) {
+    PreparedChain pc;
+    pc.chain = c;
     if (c.empty()) {
-      PreparedChain id;
-      id.valid = {0, n_};
-      chains_.push_back(std::move(id));
+      pc.valid = {0, n_};
     } else {
-      chains_.push_back(std::move(prepared.at(c)));
+      const std::size_t s = slot.at(c);
+      pc.shift = series(s, 0).data();
+      pc.doppler = series(s, 1).data();
+      pc.valid = dsp::intersect(delay_valid.at(c), dsp::shift_valid(series(s, 0), fs_, order_));
     }
+    chains_.push_back(std::move(pc));
     uses_.push_back(std::move(uses));
   }
 }
 
 dsp::ValidRange PreparedCombination::term_valid(const PreparedChain& c, dsp::ValidRange input_valid) const {
   const dsp::ValidRange in = dsp::intersect(input_valid, {0, n_});
-  if (!c.stencil) return in;
+  if (c.chain.empty()) return in;
   std::size_t first = c.valid.first, last = c.valid.last;
   const auto a = static_cast<std::int64_t>(in.first), b = static_cast<std::int64_t>(in.last);
-  while (first < last && c.stencil->start(first) < a) ++first;
-  while (last > first && c.stencil->start(last - 1) + order_ > b - 1) --last;
+  auto start = [&](std::size_t k) { return dsp::stencil_start(k, c.shift[k], fs_, order_); };
+  while (first < last && start(first) < a) ++first;
+  while (last > first && start(last - 1) + order_ > b - 1) --last;
   return {first, last};
 }
 
@@ -115,7 +159,8 @@ std::vector<Evaluated> PreparedCombination::evaluate(std::span<const InputSet> s
         throw std::invalid_argument("TDI evaluate: input " + std::to_string(i) + " of set " +
                                     std::to_string(s) + " has " + std::to_string(set.series[i].size()) +
                                     " samples, delays have " + std::to_string(n_));
-    res[s].out.assign(outputs_.size(), std::vector<double>(n_, 0.0));
+    res[s].out.resize(outputs_.size());
+    for (auto& y : res[s].out) y.assign(n_, 0.0);
     res[s].valid = dsp::intersect(set.valid, {0, n_});
     for (const PreparedChain& c : chains_)
       res[s].valid = dsp::intersect(res[s].valid, term_valid(c, set.valid));
@@ -130,12 +175,13 @@ std::vector<Evaluated> PreparedCombination::evaluate(std::span<const InputSet> s
         if (!sets[s].series[u.input].empty())
           tasks.push_back({sets[s].series[u.input].data(), res[s].out[u.output].data(), u.factor});
     if (tasks.empty()) continue;
-    if (!c.stencil) {
+    if (c.chain.empty()) {
       for (const auto& t : tasks)
         for (std::size_t k = 0; k < n_; ++k) t.y[k] += t.factor * t.x[k];
       continue;
     }
-    c.stencil->accumulate(tasks, c.doppler, c.valid);
+    dsp::accumulate_shifted(std::span<const double>(c.shift, n_), fs_, order_, tasks,
+                            std::span<const double>(c.doppler, n_), c.valid);
   }
   for (auto& r : res)
     for (auto& y : r.out) {

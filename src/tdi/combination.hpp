@@ -4,7 +4,7 @@
 // built symbolically (sums, scalings, delays of combinations), then prepared once for a set of
 // delays and evaluated cheaply on any number of input sets.
 #include <cstddef>
-#include <optional>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -49,8 +49,9 @@ struct Evaluated {
 };
 
 // Several output combinations prepared for one set of delays. Preparation computes, once per
-// distinct chain, the total shift, the Doppler factor and the data stencil positions of every
-// sample (16 bytes per sample and chain). Evaluation computes each chain's Lagrange weights block
+// distinct chain, the total shift and the Doppler factor of every sample (16 bytes per sample and
+// chain, in one block that asks the kernel for transparent huge pages: page faults dominate the
+// preparation otherwise). Evaluation computes each chain's Lagrange weights block
 // by block once and applies them to every input set of the call: pass all input sets that share
 // the delays (full readout and regressors) in one evaluate() call.
 class PreparedCombination {
@@ -68,10 +69,13 @@ class PreparedCombination {
 
  private:
   struct PreparedChain {
-    Chain chain;
-    std::optional<dsp::FractionalShift> stencil;  // data stencils for the total shift (none: identity)
-    std::vector<double> doppler;
-    dsp::ValidRange valid;  // delay interpolation and data stencil inside the series
+    Chain chain;                      // empty: identity (no shift, no Doppler factor)
+    const double* shift = nullptr;    // total shift s_k [s], in storage_
+    const double* doppler = nullptr;  // Doppler product, in storage_
+    dsp::ValidRange valid;            // delay interpolation and data stencil inside the series
+  };
+  struct FreeStorage {
+    void operator()(double* p) const;
   };
   struct Use {  // term `factor · Ḋ_chain input` of output `output`
     std::size_t output;
@@ -81,7 +85,9 @@ class PreparedCombination {
   dsp::ValidRange term_valid(const PreparedChain& c, dsp::ValidRange input_valid) const;
 
   std::size_t n_;
+  double fs_;
   int order_;
+  std::unique_ptr<double[], FreeStorage> storage_;
   std::vector<Combination> outputs_;
   std::size_t n_inputs_ = 0;
   std::vector<PreparedChain> chains_;

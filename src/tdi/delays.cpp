@@ -1,5 +1,6 @@
 #include "tdi/delays.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -57,27 +58,52 @@ std::string chain_name(const Chain& c) {
 
 namespace {
 // Hold the first/last valid value outside [first, last) so a shift stays continuous.
-void hold_edges(std::vector<double>& v, dsp::ValidRange r) {
+void hold_edges(std::span<double> v, dsp::ValidRange r) {
   if (r.empty()) return;
   for (std::size_t k = 0; k < r.first; ++k) v[k] = v[r.first];
   for (std::size_t k = r.last; k < v.size(); ++k) v[k] = v[r.last - 1];
 }
 }  // namespace
 
+dsp::ValidRange first_link_into(const Delays& d, Mosa link, std::span<double> shift,
+                                std::span<double> doppler, const Options& opt) {
+  const std::size_t n = d.size();
+  if (shift.size() != n || doppler.size() != n)
+    throw std::invalid_argument("first_link_into: output series do not match the delays");
+  // The outermost delay is read at t itself: no interpolation.
+  for (std::size_t k = 0; k < n; ++k) {
+    shift[k] = -d.tau[link][k];
+    doppler[k] = opt.doppler ? 1.0 - d.tau_dot[link][k] : 1.0;
+  }
+  return {0, n};
+}
+
+dsp::ValidRange extend_into(const Delays& d, std::span<const double> shift, std::span<const double> doppler,
+                            dsp::ValidRange valid, Mosa link, std::span<double> shift_out,
+                            std::span<double> doppler_out, const Options& opt) {
+  const std::size_t n = shift.size();
+  if (d.tau[link].size() != n || d.tau_dot[link].size() != n || doppler.size() != n ||
+      shift_out.size() != n || doppler_out.size() != n)
+    throw std::invalid_argument("extend: series of link " + std::string(name(link)) +
+                                " do not match the chain");
+  const dsp::ValidRange at = dsp::shift_valid(shift, d.fs, opt.delay_order);
+  // s ← s − τ(t + s); τ̇(t + s) goes to doppler_out first, then d ← d·(1 − τ̇(t + s)).
+  std::copy(shift.begin(), shift.end(), shift_out.begin());
+  std::fill(doppler_out.begin(), doppler_out.end(), 0.0);
+  const dsp::ShiftTarget both[] = {{d.tau[link].data(), shift_out.data(), -1.0},
+                                   {d.tau_dot[link].data(), doppler_out.data(), 1.0}};
+  dsp::accumulate_shifted(shift, d.fs, opt.delay_order, both, {}, at);
+  for (std::size_t k = 0; k < n; ++k)
+    doppler_out[k] = opt.doppler ? doppler[k] * (1.0 - doppler_out[k]) : 1.0;
+  const dsp::ValidRange out = dsp::intersect(valid, at);
+  hold_edges(shift_out, out);
+  return out;
+}
+
 ChainShift extend(const Delays& d, const ChainShift& c, Mosa link, const Options& opt) {
   const std::size_t n = c.shift.size();
-  if (d.tau[link].size() != n || d.tau_dot[link].size() != n)
-    throw std::invalid_argument("extend: delays of link " + std::string(name(link)) +
-                                " do not match the chain");
-  const dsp::ValidRange at = dsp::shift_valid(c.shift, d.fs, opt.delay_order);
-  // s ← s − τ(t + s) and, in `doppler`, τ̇(t + s) first, then d ← d·(1 − τ̇(t + s)).
-  ChainShift out{c.shift, std::vector<double>(n, 0.0), dsp::intersect(c.valid, at)};
-  const dsp::ShiftTarget both[] = {{d.tau[link].data(), out.shift.data(), -1.0},
-                                   {d.tau_dot[link].data(), out.doppler.data(), 1.0}};
-  dsp::accumulate_shifted(c.shift, d.fs, opt.delay_order, both, {}, at);
-  for (std::size_t k = 0; k < n; ++k)
-    out.doppler[k] = opt.doppler ? c.doppler[k] * (1.0 - out.doppler[k]) : 1.0;
-  hold_edges(out.shift, out.valid);
+  ChainShift out{std::vector<double>(n), std::vector<double>(n), {}};
+  out.valid = extend_into(d, c.shift, c.doppler, c.valid, link, out.shift, out.doppler, opt);
   return out;
 }
 
@@ -85,14 +111,10 @@ ChainShift chain_shift(const Delays& d, const Chain& c, const Options& opt) {
   const std::size_t n = d.size();
   ChainShift s{std::vector<double>(n, 0.0), std::vector<double>(n, 1.0), {0, n}};
   for (std::size_t p = 0; p < c.size(); ++p) {
-    if (p == 0) {  // the outermost delay is read at t itself: no interpolation
-      for (std::size_t k = 0; k < n; ++k) {
-        s.shift[k] = -d.tau[c[0]][k];
-        if (opt.doppler) s.doppler[k] = 1.0 - d.tau_dot[c[0]][k];
-      }
-    } else {
+    if (p == 0)
+      s.valid = first_link_into(d, c[0], s.shift, s.doppler, opt);
+    else
       s = extend(d, s, c[p], opt);
-    }
   }
   return s;
 }

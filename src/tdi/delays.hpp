@@ -58,6 +58,13 @@ struct ChainShift {
 ChainShift chain_shift(const Delays& d, const Chain& c, const Options& opt = {});
 // Extend a chain's shift by one more (innermost) link: Ḋ_{c ℓ} from Ḋ_c.
 ChainShift extend(const Delays& d, const ChainShift& c, Mosa link, const Options& opt = {});
+// The same into caller-provided series of the delays' length: the one-link chain Ḋ_ℓ, and the
+// extension of (shift, doppler, valid) by ℓ. Both return the valid range of the result.
+dsp::ValidRange first_link_into(const Delays& d, Mosa link, std::span<double> shift,
+                                std::span<double> doppler, const Options& opt = {});
+dsp::ValidRange extend_into(const Delays& d, std::span<const double> shift, std::span<const double> doppler,
+                            dsp::ValidRange valid, Mosa link, std::span<double> shift_out,
+                            std::span<double> doppler_out, const Options& opt = {});
 
 // Ḋ_chain x for one series x on the delays' grid (valid: samples unaffected by edges).
 dsp::Shifted doppler_delay(const Delays& d, const Chain& c, std::span<const double> x,
