@@ -1,9 +1,14 @@
-// One spacecraft's closed-loop step (sensing, four DFACS loops, RKF45 plant) without noise
-// generation; three spacecraft × 1.3824e6 steps make one simulated day.
+// Closed-loop costs: one spacecraft's step (sensing, four DFACS loops, RKF45 plant) without noise
+// generation, and the issue-5 benchmark: the constellation of three spacecraft for one day at
+// 16 Hz with every App. A noise, the orbit sampling and the ADC of all 114 channels (SimProducts),
+// with the peak resident memory of the process (target ≤ 6 s on one core, ≤ 1 GiB).
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
-#include "closedloop/spacecraft_loop.hpp"
+#include "closedloop/constellation.hpp"
 #include "core/parameters.hpp"
+#include "instrument/beatnote_simulator.hpp"
+#include "orbits/keplerian_orbits.hpp"
 
 using namespace ttlsim;
 
@@ -24,5 +29,30 @@ static void BM_SpacecraftLoopStep(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_SpacecraftLoopStep);
+
+// duration in seconds as the benchmark argument (86400: the issue's one-day benchmark).
+static void BM_ConstellationDay(benchmark::State& state) {
+  const char* file = TTLSIM_SOURCE_DIR "/params/lisa.toml";
+  closedloop::ConstellationConfig c;
+  c.params = load_parameters(file);
+  c.dfacs = control::load_dfacs(file);
+  c.key = NoiseKey{1, 2};
+  c.adc_taps = instrument::default_adc_taps(16.0);
+  const orbits::KeplerianOrbits o;
+  const auto n = static_cast<std::size_t>(state.range(0) * 16);
+  std::size_t outputs = 0;
+  for (auto _ : state) {
+    const closedloop::SimProducts p =
+        closedloop::simulate_constellation(o, TimeGrid::from_rate(0.0, 16.0, n), c);
+    outputs = p.grid.size;
+    benchmark::DoNotOptimize(p.series.front().data.data());
+  }
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  state.counters["peak_rss_MiB"] = static_cast<double>(ru.ru_maxrss) / 1024.0;
+  state.counters["outputs"] = static_cast<double>(outputs);
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * n * 3));  // spacecraft steps
+}
+BENCHMARK(BM_ConstellationDay)->Arg(86400)->Iterations(1)->Unit(benchmark::kSecond)->MeasureProcessCPUTime();
 
 BENCHMARK_MAIN();

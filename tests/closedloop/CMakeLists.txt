@@ -1,1 +1,10 @@
-ttlsim_glob_tests(MODULE closedloop DEPS ttlsim::closedloop ttlsim::dsp)
+ttlsim_test(NAME closedloop_noise_prediction SOURCES test_noise_prediction.cpp
+            DEPS ttlsim::closedloop ttlsim::dsp LABELS unit TIMEOUT 120)
+ttlsim_test(NAME closedloop_settling SOURCES test_settling.cpp DEPS ttlsim::closedloop LABELS unit TIMEOUT 60)
+ttlsim_test(NAME closedloop_constellation SOURCES test_constellation.cpp
+            DEPS ttlsim::closedloop ttlsim::instrument ttlsim::dsp LABELS unit TIMEOUT 120)
+# The 1e5 s three-spacecraft run against the paper's Results: Jitter Shapes (~1 min CPU).
+ttlsim_test(NAME closedloop_jitter_shapes SOURCES test_jitter_shapes.cpp
+            DEPS ttlsim::closedloop ttlsim::instrument ttlsim::dsp LABELS integration TIMEOUT 900)
+ttlsim_test(NAME closedloop_simulation_config SOURCES test_simulation_config.cpp DEPS ttlsim::closedloop
+            LABELS unit TIMEOUT 30)

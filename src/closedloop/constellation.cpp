@@ -1,0 +1,280 @@
+#include "closedloop/constellation.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include "core/error.hpp"
+#include "dynamics/frames.hpp"
+#include "sensing/dws.hpp"
+
+namespace ttlsim::closedloop {
+
+namespace {
+
+// White noise of one channel of one block: n samples of σ·N(0, 1); σ = 0 draws nothing.
+struct WhiteChannel {
+  NoiseStream stream;
+  double sigma;
+  std::vector<double> w;
+  void fill(std::size_t n) {
+    w.assign(n, 0.0);
+    if (sigma == 0.0) return;
+    stream.gaussian(w);
+    for (double& v : w) v *= sigma;
+  }
+};
+
+// DWS readout noise, drawn two samples ahead so that its 5-point derivative is available: after
+// fill(n) for the block starting at physics sample k0, w[j + 2] is the sample k0 + j, j ∈ [−2, n + 2).
+// Draw d of the stream is sample d − 2, whatever the block split.
+struct LookaheadChannel {
+  NoiseStream stream;
+  double sigma;
+  std::vector<double> w;
+  void fill(std::size_t n) {
+    if (w.empty()) {
+      w.assign(n + 4, 0.0);
+      draw(std::span<double>(w));
+      return;
+    }
+    std::array<double, 4> carry;
+    std::copy(w.end() - 4, w.end(), carry.begin());
+    w.resize(n + 4);
+    std::copy(carry.begin(), carry.end(), w.begin());
+    draw(std::span<double>(w).subspan(4));
+  }
+  void draw(std::span<double> out) {
+    if (sigma == 0.0) {
+      std::fill(out.begin(), out.end(), 0.0);
+      return;
+    }
+    stream.gaussian(out);
+    for (double& v : out) v *= sigma;
+  }
+  double value(std::size_t j) const { return w[j + 2]; }
+  double rate(std::size_t j, double dt) const {
+    return (-w[j + 4] + 8.0 * w[j + 3] - 8.0 * w[j + 1] + w[j]) / (12.0 * dt);
+  }
+};
+
+enum White : std::size_t {
+  torque_theta,
+  torque_eta,
+  torque_phi,
+  mosa_torque,
+  thrust_x,
+  thrust_y,
+  thrust_z,
+  per_mosa_base  // then per local MOSA: ifo_x, grs_y, grs_z, grs_fy, grs_fz
+};
+inline constexpr std::size_t n_white_per_mosa = 5;
+
+}  // namespace
+
+struct Constellation::Spacecraft {
+  int id;
+  SpacecraftLoop loop;
+  OrbitSampler orbit;
+  std::array<dynamics::Vec3, 2> housing;
+  std::vector<WhiteChannel> white;
+  std::vector<LookaheadChannel> dws;     // [2·local + (0: η, 1: φ)]
+  std::vector<std::vector<double>> out;  // n_channels_per_sc × block at 16 Hz
+
+  Spacecraft(int i, const orbits::Orbits& orbits, const TimeGrid& grid, const ConstellationConfig& cfg)
+      : id(i),
+        loop(cfg.params.plant, cfg.dfacs),
+        orbit(orbits, i, grid.t0, grid.t_end(), cfg.orbit_step),
+        housing{dynamics::housing_position(0, cfg.params.plant.mosa.housing_radius,
+                                           cfg.params.plant.mosa.housing_z),
+                dynamics::housing_position(1, cfg.params.plant.mosa.housing_radius,
+                                           cfg.params.plant.mosa.housing_z)},
+        out(n_channels_per_sc) {
+    const double fs = grid.fs();
+    const auto sig = [&](double asd) { return cfg.noise ? sensing::white_sigma(asd, fs) : 0.0; };
+    const std::string p = "sc" + std::to_string(i) + "/";
+    const auto& a = cfg.params.actuation;
+    const auto& s = cfg.params.sensing;
+    const auto add = [&](const std::string& n, double sigma) {
+      white.push_back({NoiseStream(cfg.key, p + n), sigma, {}});
+    };
+    add("torque_theta", sig(a.torque_theta));
+    add("torque_eta", sig(a.torque_eta));
+    add("torque_phi", sig(a.torque_phi));
+    add("mosa_torque", sig(a.mosa_t_phi));
+    add("thrust_x", sig(a.thrust_x));
+    add("thrust_y", sig(a.thrust_y));
+    add("thrust_z", sig(a.thrust_z));
+    for (std::size_t l = 0; l < 2; ++l) {
+      const std::string m(name(mosa_on(i, l)));
+      add("ifo_x_" + m, sig(s.ifo_x));
+      add("grs_y_" + m, sig(s.grs_y));
+      add("grs_z_" + m, sig(s.grs_z));
+      add("grs_fy_" + m, sig(a.grs_fy));
+      add("grs_fz_" + m, sig(a.grs_fz));
+      dws.push_back({NoiseStream(cfg.key, p + "dws_eta_" + m), sig(s.dws_eta), {}});
+      dws.push_back({NoiseStream(cfg.key, p + "dws_phi_" + m), sig(s.dws_phi), {}});
+    }
+    loop.reset(cfg.initial.sc(i), grid.t0);
+  }
+
+  void run(const TimeGrid& grid, std::size_t first, std::size_t n) {
+    for (auto& c : white) c.fill(n);
+    for (auto& c : dws) c.fill(n);
+    for (auto& o : out) o.resize(n);
+    const double dt = grid.dt;
+    StepNoise w;
+    for (std::size_t j = 0; j < n; ++j) {
+      const dynamics::OrbitInput orb = orbit.at(grid.time(first + j));
+      const dynamics::PlantState x = loop.state();
+      w.torque << white[torque_theta].w[j], white[torque_eta].w[j], white[torque_phi].w[j];
+      w.mosa_torque = white[mosa_torque].w[j];
+      w.thrust << white[thrust_x].w[j], white[thrust_y].w[j], white[thrust_z].w[j];
+      for (std::size_t l = 0; l < 2; ++l) {
+        const std::size_t b = per_mosa_base + n_white_per_mosa * l;
+        w.tm[l].ifo_x = white[b].w[j];
+        w.tm[l].grs(1) = white[b + 1].w[j];
+        w.tm[l].grs(2) = white[b + 2].w[j];
+        w.grs_force(static_cast<Eigen::Index>(2 * l)) = white[b + 3].w[j];
+        w.grs_force(static_cast<Eigen::Index>(2 * l + 1)) = white[b + 4].w[j];
+        w.dws.mosa[l] = {dws[2 * l].value(j), dws[2 * l + 1].value(j)};
+      }
+      loop.step(orb, w);  // senses x (= the state at t_k) with this noise, then integrates to t_{k+1}
+
+      // Outputs at t_k.
+      const dynamics::Vec3 alpha = dynamics::sc_alpha(x);
+      const dynamics::Vec3 omega = dynamics::sc_omega(x);
+      for (int a = 0; a < 3; ++a) {
+        out[channel::state + static_cast<std::size_t>(a)][j] = alpha(a);
+        out[channel::state + 3 + static_cast<std::size_t>(a)][j] = omega(a);
+      }
+      const dynamics::Mat3 t_ob = dynamics::T_BO(alpha).transpose();
+      const dynamics::Vec3 v_sc = dynamics::sc_velocity(x);
+      for (std::size_t l = 0; l < 2; ++l) {
+        const std::size_t b = n_sc_channels + n_mosa_channels * l;
+        const dynamics::Vec3 ma = dynamics::mosa_alpha(x, l);
+        const dynamics::Vec3 mw = dynamics::mosa_omega(x, l);
+        for (int a = 0; a < 3; ++a) {
+          out[b + channel::state + static_cast<std::size_t>(a)][j] = ma(a);
+          out[b + channel::state + 3 + static_cast<std::size_t>(a)][j] = mw(a);
+        }
+        const double half = dynamics::half_breathing_angle(l, orb.breathing_angle);
+        const sensing::DwsAngles truth = sensing::dws_nonlinear(alpha, ma(1), ma(2), half);
+        const sensing::DwsAngles truth_rate = sensing::dws_rates(x, l, orb.breathing_angle);
+        const sensing::DwsAngles& measured = loop.readout().dws.mosa[l];
+        out[b + channel::dws_eta][j] = measured.eta;
+        out[b + channel::dws_phi][j] = measured.phi;
+        out[b + channel::dws_eta_rate][j] = truth_rate.eta + dws[2 * l].rate(j, dt);
+        out[b + channel::dws_phi_rate][j] = truth_rate.phi + dws[2 * l + 1].rate(j, dt);
+        out[b + channel::mosa_eta][j] = truth.eta;
+        out[b + channel::mosa_phi][j] = truth.phi;
+        out[b + channel::mosa_eta_rate][j] = truth_rate.eta;
+        out[b + channel::mosa_phi_rate][j] = truth_rate.phi;
+        // Velocities in O (relative to the ideal orbit) along the nominal MOSA axis
+        // u = T_H*O^T e_x = (cos φ_b^±, sin φ_b^±, 0): bench at the MOSA pivot r_H, TM at r_H + ρ.
+        const dynamics::Vec3 u(std::cos(half), std::sin(half), 0.0);
+        const dynamics::Vec3 v_bench = v_sc + t_ob * omega.cross(housing[l]);
+        const dynamics::Vec3 v_tm =
+            v_bench + t_ob * (dynamics::tm_velocity(x, l) + omega.cross(dynamics::tm_position(x, l)));
+        out[b + channel::bench_velocity][j] = u.dot(v_bench);
+        out[b + channel::tm_velocity][j] = u.dot(v_tm);
+      }
+    }
+  }
+};
+
+Constellation::Constellation(const orbits::Orbits& orbits, TimeGrid physics_grid, ConstellationConfig config)
+    : grid_(physics_grid), cfg_(std::move(config)) {
+  if (grid_.size < 2) throw InputError("constellation: the physics grid needs at least 2 samples");
+  if (std::abs(grid_.fs() - cfg_.dfacs.fs) > 1e-9 * cfg_.dfacs.fs)
+    throw InputError("constellation: physics rate " + std::to_string(grid_.fs()) +
+                     " Hz differs from the controller rate [dfacs] fs = " + std::to_string(cfg_.dfacs.fs) +
+                     " Hz");
+  if (cfg_.adc_taps.empty()) throw InputError("constellation: no ADC taps given");
+  if (cfg_.decimation < 1 || cfg_.block == 0 || cfg_.block % static_cast<std::size_t>(cfg_.decimation) != 0)
+    throw InputError("constellation: block = " + std::to_string(cfg_.block) +
+                     " samples must be a positive "
+                     "multiple of decimation = " +
+                     std::to_string(cfg_.decimation));
+  for (int i = 1; i <= 3; ++i) {
+    sc_.push_back(std::make_unique<Spacecraft>(i, orbits, grid_, cfg_));
+    for (Series& s : spacecraft_channels(i)) out_.series.push_back(std::move(s));
+  }
+  adc_.reserve(out_.series.size());
+  for (std::size_t c = 0; c < out_.series.size(); ++c) adc_.emplace_back(cfg_.adc_taps, cfg_.decimation);
+  const std::size_t d = static_cast<std::size_t>(cfg_.decimation);
+  // As instrument/: the first outputs whose filter window reaches before t0 are dropped.
+  warmup_ = (cfg_.adc_taps.size() - 1 + d - 1) / d;
+  out_.adc_delay = adc_.front().delay_seconds(grid_.fs());
+  out_.grid = TimeGrid{grid_.t0 + static_cast<double>(warmup_) * grid_.dt * static_cast<double>(d),
+                       grid_.dt * static_cast<double>(d), 0};
+  const std::size_t n_out = (grid_.size + d - 1) / d;
+  for (Series& s : out_.series) s.data.reserve(n_out > warmup_ ? n_out - warmup_ : 0);
+}
+
+Constellation::~Constellation() = default;
+
+const SpacecraftLoop& Constellation::loop(int sc) const {
+  if (sc < 1 || sc > 3)
+    throw InputError("constellation: spacecraft " + std::to_string(sc) + ", allowed 1..3");
+  return sc_[static_cast<std::size_t>(sc - 1)]->loop;
+}
+
+void Constellation::run_block(std::size_t n, const BlockSink& sink) {
+  for (auto& s : sc_) s->run(grid_, position_, n);
+  if (sink) {
+    PhysicsBlock b;
+    b.first = position_;
+    b.size = n;
+    for (auto& s : sc_)
+      for (std::size_t l = 0; l < 2; ++l) {
+        const Mosa m = mosa_on(s->id, l);
+        const std::size_t o = n_sc_channels + n_mosa_channels * l;
+        b.bench_velocity[m] = s->out[o + channel::bench_velocity];
+        b.tm_velocity[m] = s->out[o + channel::tm_velocity];
+        b.mosa_eta_rate[m] = s->out[o + channel::mosa_eta_rate];
+        b.mosa_phi_rate[m] = s->out[o + channel::mosa_phi_rate];
+      }
+    sink(b);
+  }
+  // Output index (before the warm-up crop) of the first ADC output of this block.
+  const std::size_t d = static_cast<std::size_t>(cfg_.decimation);
+  const std::size_t first_out = (position_ + d - 1) / d;
+  for (std::size_t c = 0; c < out_.series.size(); ++c) {
+    const std::vector<double> y = adc_[c].push(sc_[c / n_channels_per_sc]->out[c % n_channels_per_sc]);
+    const std::size_t skip = first_out >= warmup_ ? 0 : std::min(y.size(), warmup_ - first_out);
+    std::vector<double>& data = out_.series[c].data;
+    data.insert(data.end(), y.begin() + static_cast<std::ptrdiff_t>(skip), y.end());
+  }
+  position_ += n;
+}
+
+std::size_t Constellation::advance(std::size_t n, const BlockSink& sink) {
+  const std::size_t todo = std::min(n, grid_.size - position_);
+  std::size_t done = 0;
+  while (done < todo) {
+    const std::size_t m = std::min(cfg_.block, todo - done);
+    run_block(m, sink);
+    done += m;
+  }
+  return done;
+}
+
+SimProducts Constellation::finish() {
+  if (position_ != grid_.size)
+    throw InputError("constellation: finish() after " + std::to_string(position_) + " of " +
+                     std::to_string(grid_.size) + " physics samples");
+  out_.grid.size = out_.series.front().data.size();
+  return std::move(out_);
+}
+
+SimProducts simulate_constellation(const orbits::Orbits& orbits, TimeGrid physics_grid,
+                                   const ConstellationConfig& config) {
+  Constellation c(orbits, physics_grid, config);
+  c.advance(physics_grid.size);
+  return c.finish();
+}
+
+}  // namespace ttlsim::closedloop
