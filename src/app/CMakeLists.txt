@@ -6,6 +6,7 @@ target_link_libraries(ttlsim PRIVATE ttlsim::core ttlsim::io ttlsim::dsp CLI11::
                                      PkgConfig::FFTW3 ttlsim_options)
 target_link_libraries(ttlsim PRIVATE ttlsim::tdi ttlsim::io)
 target_link_libraries(ttlsim PRIVATE ttlsim::campaign)
+target_link_libraries(ttlsim PRIVATE ttlsim::closedloop)
 target_link_libraries(ttlsim PRIVATE ttlsim::instrument ttlsim::orbits)
 execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse --short=12 HEAD OUTPUT_VARIABLE TTLSIM_GIT_REV
                 OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)

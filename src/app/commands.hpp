@@ -11,5 +11,6 @@ void register_tdi(CLI::App& app);
 void register_instrument(CLI::App& app);
 void register_campaign(CLI::App& app);
 void register_validate(CLI::App& app);
+void register_simulate(CLI::App& app);
 
 }  // namespace ttlsim::app
