@@ -383,11 +383,7 @@ void run_campaign(const RunOptions& opt) {
     std::map<int, std::size_t> busy;
     std::set<int> stopped;
     bool drain_logged = false;
-    for (;;) {
-      if (g_drain && !drain_logged) {
-        log->warn("SIGUSR1: draining — no new work, waiting for {} running unit(s)", busy.size());
-        drain_logged = true;
-      }
+    auto dispatch = [&] {
       while (!g_drain && !idle.empty() && !queue.empty()) {
         const int w = *idle.begin();
         idle.erase(idle.begin());
@@ -397,6 +393,13 @@ void run_campaign(const RunOptions& opt) {
         send_text(nlohmann::json{{"unit", u}, {"tasks", ids}}.dump(), w, tag_work);
         busy[w] = u;
       }
+    };
+    for (;;) {
+      if (g_drain && !drain_logged) {
+        log->warn("SIGUSR1: draining — no new work, waiting for {} running unit(s)", busy.size());
+        drain_logged = true;
+      }
+      dispatch();
       // Idle workers with nothing left to do are stopped at once (they would otherwise wait).
       if (g_drain || queue.empty()) {
         for (int w : idle) {
@@ -429,6 +432,8 @@ void run_campaign(const RunOptions& opt) {
         idle.insert(st.MPI_SOURCE);
       } while (try_receive(MPI_ANY_SOURCE, MPI_ANY_TAG, st, msg));
       count(c, recs);
+      // Workers get their next unit before the fsync, so the fsync overlaps their computing.
+      dispatch();
       if (!recs.empty()) store(jc, *journal, std::move(recs));
       log_progress(*log, c, false, spec->progress_interval);
     }

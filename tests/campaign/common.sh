@@ -26,10 +26,29 @@ expect_fail() {
 # Number of done tasks according to `campaign status --json`.
 done_count() { "$TTLSIM" campaign status "$1" --json 2>/dev/null | $PY -c 'import json,sys; print(json.load(sys.stdin)["done"])' 2>/dev/null || echo 0; }
 wait_done() {  # results min_done timeout_s
-  local t=0
+  local deadline=$((SECONDS + $3))
   while [ "$(done_count "$1")" -lt "$2" ]; do
-    sleep 0.1; t=$((t + 1)); [ $t -lt $(($3 * 10)) ] || fail "timeout waiting for $2 done tasks in $1"
+    sleep 0.1; [ $SECONDS -lt $deadline ] || fail "timeout waiting for $2 done tasks in $1"
   done
+}
+# Wait for a background job to exit (its exit code in RC); after timeout_s, report and kill it.
+wait_exit() {  # pid timeout_s log
+  local deadline=$((SECONDS + $2))
+  local state
+  # Running until it is gone or a zombie (exited, not yet reaped by wait).
+  while state=$(ps -o stat= -p "$1" 2>/dev/null) && [[ $state != Z* ]]; do
+    if [ $SECONDS -ge $deadline ]; then
+      ps -o pid,pgid,stat,etime,args -g "$(ps -o pgid= -p "$1" | tr -d ' ')" || true
+      tail -20 "$3" || true
+      kill -9 -- -"$1" 2>/dev/null || kill -9 "$1" 2>/dev/null || true
+      fail "process $1 did not exit within $2 s"
+    fi
+    sleep 0.1
+  done
+  set +e
+  wait "$1"
+  RC=$?
+  set -e
 }
 # A campaign spec: name seeds sleep_per_simulation [extra TOML]
 write_spec() {

@@ -9,10 +9,7 @@ mpirun --oversubscribe --bind-to none -np 3 "$TTLSIM" campaign run spec.toml --o
 JOB=$!
 wait_done r.h5 4 60
 kill -USR1 "$JOB"
-set +e
-wait "$JOB"
-RC=$?
-set -e
+wait_exit "$JOB" 60 run1.log
 [ "$RC" -eq 3 ] || { cat run1.log; fail "drained run exited $RC, expected 3 (incomplete)"; }
 grep -q "draining" run1.log || fail "no drain message"
 "$TTLSIM" validate r.h5
@@ -28,11 +25,8 @@ PY
 SJOB=$!
 wait_done s.h5 2 60
 kill -USR1 "$SJOB"
-set +e
-wait "$SJOB"
-SRC_RC=$?
-set -e
-[ "$SRC_RC" -eq 3 ] || fail "serial drained run exited $SRC_RC, expected 3"
+wait_exit "$SJOB" 60 s1.log
+[ "$RC" -eq 3 ] || fail "serial drained run exited $RC, expected 3"
 
 mpi 3 campaign run spec.toml --out r.h5 --resume 2> run2.log
 "$TTLSIM" campaign run spec.toml --out s.h5 --resume 2> s2.log

@@ -9,7 +9,7 @@ setsid mpirun --oversubscribe --bind-to none -np 3 "$TTLSIM" campaign run spec.t
 JOB=$!
 wait_done r.h5 6 60
 kill -9 -- -"$JOB"   # the whole process group: mpirun and every rank
-wait "$JOB" 2>/dev/null || true
+wait_exit "$JOB" 30 run1.log
 sleep 0.5
 BEFORE=$(done_count r.h5)
 echo "killed with $BEFORE tasks done"
@@ -42,10 +42,7 @@ setsid mpirun --oversubscribe --bind-to none -np 3 "$TTLSIM" campaign run spec.t
 JOB=$!
 wait_done t.h5 4 60
 kill -TERM "$JOB"
-set +e
-wait "$JOB"
-RC=$?
-set -e
+wait_exit "$JOB" 30 term1.log
 [ "$RC" -ne 0 ] || fail "SIGTERM'd run exited 0"
 grep -q "draining" term1.log && fail "SIGTERM must not drain"
 mpi 3 campaign run spec.toml --out t.h5 --resume 2> term2.log
