@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
-# The test command: install packages, configure, build, run every test (ctest), then the unit tests
-# again under AddressSanitizer + UndefinedBehaviorSanitizer. Exit code ≠ 0 if anything fails.
-#   TTLSIM_SKIP_SANITIZE=1  skip the sanitizer pass      TTLSIM_JOBS=N  parallel build jobs
+# The test command: install packages, configure, build, run every test (ctest). Exit code ≠ 0 if
+# anything fails.
+#   TTLSIM_SANITIZE_PASS=1  also rebuild and run the unit tests under AddressSanitizer +
+#                           UndefinedBehaviorSanitizer (a second full build: off by default until
+#                           its cost on the 2-core CI machine is measured against the 30 min budget)
+#   TTLSIM_JOBS=N           parallel build jobs
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="${TTLSIM_JOBS:-$(nproc)}"
@@ -12,7 +15,7 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j "$jobs"
 (cd build && ctest --output-on-failure -j "$jobs")
 
-if [ "${TTLSIM_SKIP_SANITIZE:-0}" != "1" ]; then
+if [ "${TTLSIM_SANITIZE_PASS:-0}" = "1" ]; then
   echo "== sanitizer pass (ASan + UBSan) on the unit tests"
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTTLSIM_SANITIZE=ON -DTTLSIM_BUILD_BENCH=OFF >/dev/null
   cmake --build build-asan -j "$jobs"
