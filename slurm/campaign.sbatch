@@ -89,7 +89,7 @@ case "$rc" in
     ;;
   3)
     if [ "$CHAIN" -ge "$MAX_CHAIN" ]; then
-      log "drained with tasks left, and this is job ${MAX_CHAIN} of at most ${MAX_CHAIN}: not chaining;" \
+      log "tasks left, and this is job ${MAX_CHAIN} of at most ${MAX_CHAIN}: not chaining;" \
         "continue with: ttlsim slurm submit $SPEC --out $OUT --resume"
       exit 3
     fi
@@ -104,12 +104,14 @@ case "$rc" in
     src=$?
     next=${next%%;*}
     if [ "$src" -ne 0 ] || [ -z "$next" ]; then
-      log "drained with tasks left, but submitting the next job failed; continue with:" \
+      log "tasks left, but submitting the next job failed; continue with:" \
         "ttlsim slurm submit $SPEC --out $OUT --resume"
       exit 3
     fi
     echo "$next $((CHAIN + 1)) $(date -u +%FT%TZ) $SCRIPT" >>"$STATE_DIR/jobs"
-    log "drained with tasks left: queued job $next (chain $((CHAIN + 1))/${MAX_CHAIN}) to resume"
+    how="drained with tasks left"
+    [ "$timed_out" = 1 ] && how="stopped at the time limit with tasks left"
+    log "$how: queued job $next (chain $((CHAIN + 1))/${MAX_CHAIN}) to resume"
     exit 0
     ;;
   *)
