@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # Source me: point the SLURM commands at a cluster started by slurm/local/start.sh.
 #
 #   source slurm/local/env.sh [DIR]   # DIR default: the one in ${TMPDIR:-/tmp}/ttlsim-slurm-local.last

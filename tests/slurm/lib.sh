@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # Shared by the tests/slurm/test_*.sh scripts (sourced). Each test starts its own private cluster
 # with slurm/local/start.sh, and on exit stops it and checks that none of its daemons is left and
 # its folder is gone.

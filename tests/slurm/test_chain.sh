@@ -5,7 +5,7 @@
 # those of the same spec run without SLURM. Launcher: srun --mpi=pmix (the default).
 source "$(dirname "$0")/lib.sh"
 start_cluster
-cd "$WORK"
+cd "$WORK" || exit 1
 
 # 30 seeds × 2 DWS levels = 60 simulations of 4 s (two TTL levels each: 120 tasks): 240 s of work,
 # 120 s with two workers. A 2-minute job gets USR1 60–120 s in (30 s lead, up to 60 s early),

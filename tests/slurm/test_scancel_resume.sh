@@ -5,7 +5,7 @@
 # inside the allocation.
 source "$(dirname "$0")/lib.sh"
 start_cluster
-cd "$WORK"
+cd "$WORK" || exit 1
 
 # 16 seeds × 1 DWS level = 16 simulations of 2 s (32 tasks): 16 s with two workers.
 write_spec cancel.toml cancel 16 2 "1e-10"

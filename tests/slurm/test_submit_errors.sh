@@ -4,7 +4,7 @@
 # message naming the problem, and nothing is queued or written. --dry-run renders a valid script.
 source "$(dirname "$0")/lib.sh"
 start_cluster
-cd "$WORK"
+cd "$WORK" || exit 1
 
 # expect_bad <stderr regex> <args...>: exit code 2, the message, no job queued, no RESULTS.slurm.
 expect_bad() {
