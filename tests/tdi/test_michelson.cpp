@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <complex>
+#include <iomanip>
 #include <iostream>
 #include <numbers>
 #include <random>
@@ -123,7 +124,7 @@ TEST(Michelson, AetIsOrthogonal) {
   }
   ASSERT_GT(exyz, 1.0);
   EXPECT_LE(std::abs(eaet - exyz) / exyz, 1e-12);
-  std::cout << "AET/XYZ energy - 1 = " << (eaet - exyz) / exyz << "\n";
+  std::cout << std::setprecision(17) << "XYZ energy " << exyz << ", AET energy " << eaet << "\n";
 }
 
 // Time-varying delays τ_ij(t) = τ0 + a·sin(Ωt + φ_ij): the chain Ḋ_12131 on a sinusoid against
@@ -169,6 +170,54 @@ TEST(DopplerDelay, ChainMatchesClosedForm) {
             << "\n";
   EXPECT_LE(worst, 1e-9);
   EXPECT_GT(worst_wrong_time, 1e-7);  // the check resolves where each τ̇ is evaluated
+}
+
+}  // namespace
+}  // namespace ttlsim::tdi
+
+namespace ttlsim::tdi {
+namespace {
+
+// TDI is linear: X, Y, Z of the six η together equal the sum over single-link inputs evaluated
+// in one batch, and a set's result does not depend on the other sets of its batch (the TTL
+// regressors rely on both).
+TEST(Michelson, LinearAndBatchIndependent) {
+  const std::size_t n = 3000;
+  Delays d;
+  d.fs = 4.0;
+  for (Mosa m : all_mosas) {
+    d.tau[m].resize(n);
+    d.tau_dot[m].assign(n, 1e-8 * (1.0 + static_cast<double>(index(m))));
+    for (std::size_t k = 0; k < n; ++k)
+      d.tau[m][k] =
+          8.2 + 0.03 * static_cast<double>(index(m)) + d.tau_dot[m][k] * static_cast<double>(k) / 4.0;
+  }
+  const MichelsonTdi tdi(d);
+  std::mt19937_64 gen(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  PerMosa<std::vector<double>> eta;
+  std::vector<LinkInputs> sets(1 + n_mosa);
+  for (Mosa m : all_mosas) {
+    eta[m].resize(n);
+    for (auto& v : eta[m]) v = u(gen);
+    sets[0].link[m] = eta[m];
+    sets[1 + index(m)].link[m] = eta[m];
+  }
+  const auto batch = tdi.evaluate(sets);
+  const Michelson alone = tdi(sets[0]);
+  EXPECT_EQ(alone.x, batch[0].x);
+  EXPECT_EQ(alone.z, batch[0].z);
+  double worst = 0.0, scale = 0.0;
+  for (std::size_t k = batch[0].first_valid; k < batch[0].last_valid; ++k) {
+    double sx = 0.0;
+    for (std::size_t s = 1; s < sets.size(); ++s) {
+      EXPECT_EQ(batch[s].first_valid, batch[0].first_valid);
+      sx += batch[s].x[k];
+    }
+    worst = std::max(worst, std::abs(sx - batch[0].x[k]));
+    scale = std::max(scale, std::abs(batch[0].x[k]));
+  }
+  EXPECT_LE(worst, 1e-12 * scale);
 }
 
 }  // namespace
