@@ -38,7 +38,8 @@ def main():
     ap.add_argument("--params", default="params/lisa.toml")
     a = ap.parse_args()
     data = np.loadtxt(a.asd_csv, delimiter=",", skiprows=1)
-    f, asd = data[1:, 0], data[1:, 1]
+    # Skip DC and the first bins: they sit inside the Nuttall4 main lobe (±4 bins) of the mean/trend.
+    f, asd = data[4:, 0], data[4:, 1]
     with open(a.params, "rb") as fh:
         noise = tomllib.load(fh)["noise"]["instrument"]
     # ISI OMS dominates the single-link OMS of X; RFI/TMI OMS enter ξ with ½ weights twice.
@@ -52,9 +53,9 @@ def main():
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(7, 4.2))
     ax.loglog(f, asd / NU0, lw=0.8, label="ttlsim: instrument noises → ADC → TDI-X (2nd generation)")
-    ax.loglog(f, model / NU0, "k--", lw=1, label="analytic TDI-2 X noise (OMS + test mass, App. A)")
+    ax.loglog(f, model / NU0, "k--", lw=1, label="analytic TDI-2 X noise (ISI OMS + ½(RFI+TMI) OMS + test mass)")
     ax.axvspan(15e-3, 70e-3, color="0.9", zorder=0, label="TTL fit band 15–70 mHz")
-    ax.set_xlim(1e-4, 2.0)
+    ax.set_xlim(1e-4, 1.0)  # the ADC passes up to 1.1 Hz
     ax.set_xlabel("frequency [Hz]")
     ax.set_ylabel("ASD of TDI-X [1/√Hz] (fractional frequency)")
     ax.set_title("ttlsim quickstart: TDI-X noise, Keplerian orbits")

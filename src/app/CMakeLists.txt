@@ -13,8 +13,9 @@ execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse --short=12 HEAD O
 if(NOT TTLSIM_GIT_REV)
   set(TTLSIM_GIT_REV "unknown")
 endif()
-target_compile_definitions(ttlsim PRIVATE TTLSIM_VERSION="${PROJECT_VERSION}" TTLSIM_GIT_REV="${TTLSIM_GIT_REV}"
-  TTLSIM_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}" TTLSIM_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+# Only the version command sees the revision, so a new commit recompiles one file.
+set_source_files_properties(cmd_version.cpp PROPERTIES COMPILE_DEFINITIONS
+  "TTLSIM_VERSION=\"${PROJECT_VERSION}\";TTLSIM_GIT_REV=\"${TTLSIM_GIT_REV}\";TTLSIM_COMPILER=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\";TTLSIM_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\"")
 # The SLURM batch template is compiled in, so `ttlsim slurm submit` needs no installed files.
 set(TTLSIM_SLURM_TEMPLATE ${PROJECT_SOURCE_DIR}/slurm/campaign.sbatch)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TTLSIM_SLURM_TEMPLATE})

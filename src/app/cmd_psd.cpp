@@ -131,7 +131,21 @@ void run_psd(const PsdArgs& a) {
   }
   const dsp::Window window = dsp::window_from_name(a.window);
   const io::File f = io::File::open(a.file, io::Mode::read);
-  const std::vector<double> x = series(f, a);
+  std::vector<double> x = series(f, a);
+  // Series whose group marks a valid range (e.g. TDI outputs: valid_first, valid_last) are
+  // analysed on that range only: the samples outside it are edge fill, not data.
+  const std::string group = parent_of(a.dataset);
+  if (f.has_attr(group, "valid_first") && f.has_attr(group, "valid_last")) {
+    const auto first = static_cast<std::size_t>(f.attr_int(group, "valid_first"));
+    const auto last = static_cast<std::size_t>(f.attr_int(group, "valid_last"));
+    if (first >= last || last > x.size())
+      throw InputError("valid range [" + std::to_string(first) + ", " + std::to_string(last) +
+                       ") of group '" + group + "' in HDF5 file '" + f.path() + "' does not fit its " +
+                       std::to_string(x.size()) + " samples");
+    x = std::vector<double>(x.begin() + static_cast<std::ptrdiff_t>(first),
+                            x.begin() + static_cast<std::ptrdiff_t>(last));
+    spdlog::info("psd: using the valid samples [{}, {}) marked on '{}'", first, last, group);
+  }
   const double fs = sampling_rate(f, a.dataset, a.fs);
   const std::string units = asd_units(f, a.dataset);
 
