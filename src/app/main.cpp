@@ -37,7 +37,8 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
     if (argc == 1) std::cout << app.help();
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // Usage errors are bad input (exit 2) like every other; --help and --version exit 0.
+    return app.exit(e) == 0 ? 0 : static_cast<int>(ttlsim::ExitCode::bad_input);
   } catch (const ttlsim::Error& e) {
     spdlog::error("{}", e.what());
     return static_cast<int>(e.exit_code());
