@@ -123,6 +123,27 @@ TEST(Constellation, SeedDeterminismAndStreaming) {
   EXPECT_LT(max_abs(z["dws_phi/12"]), 1e-6 * max_abs(a["dws_phi/12"]));
 }
 
+// The spacecraft are independent: perturbing spacecraft 1's initial state changes only its own
+// series; spacecraft 2 and 3 stay bit-identical (their noise streams and loops do not see sc1).
+TEST(Constellation, SpacecraftAreIndependent) {
+  const orbits::KeplerianOrbits o;
+  const TimeGrid g = grid(150.0);
+  const SimProducts a = closedloop::simulate_constellation(o, g, config(3));
+  ConstellationConfig c = config(3);
+  dynamics::sc_alpha(c.initial.sc(1)).setConstant(1e-7);
+  const SimProducts b = closedloop::simulate_constellation(o, g, c);
+  for (std::size_t k = 0; k < a.series.size(); ++k) {
+    const std::string& n = a.series[k].name;
+    const bool of_sc1 = n.find("sc1/") != std::string::npos || n.find("/12") != std::string::npos ||
+                        n.find("/13") != std::string::npos || n.find("mosa12") != std::string::npos ||
+                        n.find("mosa13") != std::string::npos;
+    if (of_sc1)
+      EXPECT_NE(a.series[k].data, b.series[k].data) << n;
+    else
+      EXPECT_EQ(a.series[k].data, b.series[k].data) << n;
+  }
+}
+
 // The DWS outputs at zero readout noise equal the noise-free total MOSA angles; with noise, the
 // rate channel carries the 5-point derivative of the same white samples as the angle channel.
 TEST(Constellation, DwsRateIsTheDerivativeOfTheAngle) {
