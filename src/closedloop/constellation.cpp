@@ -252,10 +252,10 @@ void Constellation::run_block(std::size_t n, const BlockSink& sink) {
 }
 
 std::size_t Constellation::advance(std::size_t n, const BlockSink& sink) {
-  const std::size_t todo = std::min(n, grid_.size - position_);
+  const std::size_t wanted = std::min(n, grid_.size - position_);
   std::size_t done = 0;
-  while (done < todo) {
-    const std::size_t m = std::min(cfg_.block, todo - done);
+  while (done < wanted) {
+    const std::size_t m = std::min(cfg_.block, wanted - done);
     run_block(m, sink);
     done += m;
   }
