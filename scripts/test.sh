@@ -1,10 +1,9 @@
 #!/usr/bin/env bash
-# The test command: install packages, configure, build, run every test (ctest). Exit code ≠ 0 if
-# anything fails.
-#   TTLSIM_SANITIZE_PASS=1  also rebuild and run the unit tests under AddressSanitizer +
-#                           UndefinedBehaviorSanitizer (a second full build: off by default until
-#                           its cost on the 2-core CI machine is measured against the 30 min budget)
-#   TTLSIM_JOBS=N           parallel build jobs
+# The test command: install packages, configure, build, run every test (ctest), then the unit tests
+# again under AddressSanitizer + UndefinedBehaviorSanitizer (leak detection on; MPI tests carry the
+# label "mpi", not "unit", so Open MPI's own allocations are not reported). Exit code ≠ 0 if
+# anything fails. Measured on 2 idle cores: main pass 9.2 min, sanitizer pass 18 min.
+#   TTLSIM_SKIP_SANITIZE=1  skip the sanitizer pass      TTLSIM_JOBS=N  parallel build jobs
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="${TTLSIM_JOBS:-$(nproc)}"
@@ -15,7 +14,7 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j "$jobs"
 (cd build && ctest --output-on-failure -j "$jobs")
 
-if [ "${TTLSIM_SANITIZE_PASS:-0}" = "1" ]; then
+if [ "${TTLSIM_SKIP_SANITIZE:-0}" != "1" ]; then
   echo "== sanitizer pass (ASan + UBSan) on the unit tests"
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTTLSIM_SANITIZE=ON -DTTLSIM_BUILD_BENCH=OFF >/dev/null
   cmake --build build-asan -j "$jobs"
