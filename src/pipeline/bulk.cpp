@@ -16,6 +16,22 @@ Spectrum asd_of(std::string name, std::string units, std::span<const double> x, 
   return Spectrum{std::move(name), std::move(units) + "/sqrt(Hz)", sp.f, sp.asd(), "nuttall4", w.navg};
 }
 
+using Channel = std::vector<double> tdi::Michelson::*;
+constexpr std::array<Channel, 3> channel_of{&tdi::Michelson::x, &tdi::Michelson::y, &tdi::Michelson::z};
+const std::array<std::string, 3> channel_name{"X", "Y", "Z"};
+
+// with_ttl − Σ_k c[k]·cols[k]: the readout after subtracting the TTL of coefficients c estimated
+// through the 24 DWS regressor columns (Results: Fig. ttl-sub-simple, Fig. ttl-full-man-subtract).
+std::vector<double> subtract(const tdi::Michelson& with_ttl, std::span<const tdi::Michelson> cols,
+                             const Coefficients& c, Channel ch) {
+  std::vector<double> out = with_ttl.*ch;
+  for (std::size_t k = 0; k < inference::n_coeff; ++k) {
+    const std::vector<double>& col = cols[k].*ch;
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] -= c[k] * col[i];
+  }
+  return out;
+}
+
 }  // namespace
 
 void add_bulk(const PreparedSimulation& sim, const PreparedFit& fit, const AnalysisRequest& req,
@@ -38,7 +54,8 @@ void add_bulk(const PreparedSimulation& sim, const PreparedFit& fit, const Analy
   const tdi::MichelsonTdi tdi(d.ifo.delays);
   std::vector<tdi::LinkInputs> sets{tdi::inputs_of(eta_ttl), tdi::inputs_of(v.readout)};
   std::vector<tdi::Michelson> cols;
-  if (req.want_spectra && !r.estimators.empty()) {
+  const bool subtracted = !r.estimators.empty();
+  if (subtracted) {
     const inference::RegressorInputs dws(v.dws, d.ifo.delays);
     cols = inference::tdi_columns(tdi, dws, sets);  // 24 DWS columns, then the two readouts
   } else {
@@ -46,10 +63,16 @@ void add_bulk(const PreparedSimulation& sim, const PreparedFit& fit, const Analy
   }
   const tdi::Michelson& with_ttl = cols[cols.size() - 2];
   const tdi::Michelson& no_ttl = cols.back();
-  const auto channels = [](const tdi::Michelson& m) {
-    return std::array<std::pair<std::string, const std::vector<double>*>, 3>{
-        {{"X", &m.x}, {"Y", &m.y}, {"Z", &m.z}}};
-  };
+  const std::span<const tdi::Michelson> dws_cols(cols.data(), subtracted ? inference::n_coeff : 0);
+
+  // TTL subtracted with the first estimator's Ĉ and, for comparison, with the true C, both through
+  // the DWS regressors (which carry the readout noise).
+  std::array<std::vector<double>, 3> sub_hat, sub_true;
+  if (subtracted)
+    for (std::size_t ch = 0; ch < 3; ++ch) {
+      sub_hat[ch] = subtract(with_ttl, dws_cols, r.estimators.front().c_hat, channel_of[ch]);
+      if (req.want_timeseries) sub_true[ch] = subtract(with_ttl, dws_cols, r.c_true, channel_of[ch]);
+    }
 
   if (req.want_timeseries) {
     const auto add = [&](std::string name, std::string units, std::vector<double> data) {
@@ -66,7 +89,14 @@ void add_bulk(const PreparedSimulation& sim, const PreparedFit& fit, const Analy
       add("delay_rate/" + id, "s/s", d.ifo.delays.tau_dot[m]);
     }
     for (const closedloop::Series& s : d.loop.series) add(s.name, s.units, s.data);
-    for (const auto& [c, x] : channels(with_ttl)) add("tdi/" + c, "Hz", *x);
+    for (std::size_t ch = 0; ch < 3; ++ch) {
+      add("tdi/" + channel_name[ch], "Hz", with_ttl.*channel_of[ch]);
+      add("tdi_no_ttl/" + channel_name[ch], "Hz", no_ttl.*channel_of[ch]);
+      if (subtracted) {
+        add("tdi_subtracted/" + channel_name[ch], "Hz", sub_hat[ch]);
+        add("tdi_subtracted_true/" + channel_name[ch], "Hz", sub_true[ch]);
+      }
+    }
   }
 
   if (req.want_spectra) {
@@ -76,24 +106,14 @@ void add_bulk(const PreparedSimulation& sim, const PreparedFit& fit, const Analy
     const auto valid = [&](const std::vector<double>& x) {
       return std::span<const double>(x.data() + first, last - first);
     };
-    for (const auto& [c, x] : channels(with_ttl))
-      r.spectra.push_back(asd_of("tdi/" + c, "Hz", valid(*x), fs, navg));
-    for (const auto& [c, x] : channels(no_ttl))
-      r.spectra.push_back(asd_of("tdi_no_ttl/" + c, "Hz", valid(*x), fs, navg));
-    if (!r.estimators.empty()) {
-      const auto& c_hat = r.estimators.front().c_hat;
-      const std::array<std::vector<double> tdi::Michelson::*, 3> member{
-          &tdi::Michelson::x, &tdi::Michelson::y, &tdi::Michelson::z};
-      const std::array<std::string, 3> label{"X", "Y", "Z"};
-      for (std::size_t ch = 0; ch < 3; ++ch) {
-        std::vector<double> sub = with_ttl.*member[ch];
-        for (std::size_t k = 0; k < inference::n_coeff; ++k) {
-          const std::vector<double>& col = cols[k].*member[ch];
-          for (std::size_t i = 0; i < sub.size(); ++i) sub[i] -= c_hat[k] * col[i];
-        }
-        r.spectra.push_back(asd_of("tdi_subtracted/" + label[ch], "Hz", valid(sub), fs, navg));
-      }
-    }
+    for (std::size_t ch = 0; ch < 3; ++ch)
+      r.spectra.push_back(asd_of("tdi/" + channel_name[ch], "Hz", valid(with_ttl.*channel_of[ch]), fs, navg));
+    for (std::size_t ch = 0; ch < 3; ++ch)
+      r.spectra.push_back(
+          asd_of("tdi_no_ttl/" + channel_name[ch], "Hz", valid(no_ttl.*channel_of[ch]), fs, navg));
+    if (subtracted)
+      for (std::size_t ch = 0; ch < 3; ++ch)
+        r.spectra.push_back(asd_of("tdi_subtracted/" + channel_name[ch], "Hz", valid(sub_hat[ch]), fs, navg));
     const std::size_t skip = fit.problem.segment.filter_first;  // closed-loop start-up excluded
     for (const closedloop::Series& s : d.loop.series)
       r.spectra.push_back(asd_of(

@@ -6,11 +6,13 @@
 namespace ttlsim::pipeline {
 
 // Time series: isi/rfi/tmi/LINK (the beatnotes including this variant's TTL), delay/LINK,
-// delay_rate/LINK, every closed-loop channel (states/…, dws_…, mosa_…, bench/tm velocities) and
-// tdi/X, tdi/Y, tdi/Z of exactly those beatnotes and delays.
-// Spectra (Nuttall4, N_avg = spectra.navg, over the TDI valid range): tdi/{X,Y,Z} with TTL,
-// tdi_no_ttl/{X,Y,Z}, tdi_subtracted/{X,Y,Z} (TTL removed with the first estimator's Ĉ and the DWS
-// regressors), and every closed-loop channel.
+// delay_rate/LINK, every closed-loop channel (states/…, dws_…, mosa_…, bench/tm velocities),
+// tdi/{X,Y,Z} of exactly those beatnotes and delays, tdi_no_ttl/{X,Y,Z} of the beatnotes without
+// TTL and, when the task has an estimator, tdi_subtracted/{X,Y,Z} (TTL removed with the first
+// estimator's Ĉ through the 24 DWS regressor columns) and tdi_subtracted_true/{X,Y,Z} (the same
+// with the true C): Results, Fig. ttl-full-man-subtract.
+// Spectra (Nuttall4, N_avg = spectra.navg, over the TDI valid range): tdi/{X,Y,Z},
+// tdi_no_ttl/{X,Y,Z}, tdi_subtracted/{X,Y,Z} and every closed-loop channel.
 void add_bulk(const PreparedSimulation& sim, const PreparedFit& fit, const AnalysisRequest& req,
               TaskResult& r);
 
