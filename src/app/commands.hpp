@@ -13,5 +13,6 @@ void register_campaign(CLI::App& app);
 void register_validate(CLI::App& app);
 void register_simulate(CLI::App& app);
 void register_run(CLI::App& app);
+void register_orbits(CLI::App& app);
 
 }  // namespace ttlsim::app

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   ttlsim::app::register_validate(app);
   ttlsim::app::register_simulate(app);
   ttlsim::app::register_run(app);
+  ttlsim::app::register_orbits(app);
   ttlsim::app::register_psd(app);
   ttlsim::app::register_slurm(app);
   ttlsim::app::register_tdi(app);

@@ -47,3 +47,10 @@ set_tests_properties(app_psd_check_csv PROPERTIES FIXTURES_REQUIRED "psd_fixture
 set_tests_properties(app_psd_check_h5 PROPERTIES FIXTURES_REQUIRED "psd_fixture;psd_h5")
 set_tests_properties(app_psd_fixture app_psd_check_csv app_psd_check_h5 PROPERTIES LABELS unit TIMEOUT 60
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# `ttlsim orbits` (App. G): one year of ESA trailing and Keplerian orbits checked against geometry
+# recomputed from the exported positions, and its bad-input messages.
+add_test(NAME app_cli_orbits COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_orbits.py $<TARGET_FILE:ttlsim>
+                                     ${CMAKE_CURRENT_BINARY_DIR}/cli_orbits)
+set_tests_properties(app_cli_orbits PROPERTIES LABELS unit TIMEOUT 60
+  ENVIRONMENT "TTLSIM_SHARED_DIR=${TTLSIM_SHARED_DIR}")
