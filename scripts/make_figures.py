@@ -19,17 +19,18 @@ import common  # noqa: E402
 import fig_correlations  # noqa: E402
 import fig_inference  # noqa: E402
 import fig_maneuvers  # noqa: E402
+import fig_orbits  # noqa: E402
 import fig_spectra  # noqa: E402
 import fig_ttl_level  # noqa: E402
 import results  # noqa: E402
 
 FIGURES = (fig_spectra.FIGURES + fig_inference.FIGURES + fig_ttl_level.FIGURES + fig_maneuvers.FIGURES
-           + fig_correlations.FIGURES)
+           + fig_correlations.FIGURES + fig_orbits.FIGURES)
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("results", nargs="*", help="campaign results files (results-schema/ v1)")
+    ap.add_argument("results", nargs="*", help="campaign results files (results-schema/ v1) and orbit exports of ttlsim orbits")
     ap.add_argument("--out", help="output folder")
     ap.add_argument("--only", metavar="NAME", help="build only this figure; fail if its data are missing")
     ap.add_argument("--list", action="store_true", help="list the figures and their campaigns")
@@ -58,7 +59,7 @@ def main():
         except common.Missing as e:
             if a.only:
                 print(f"make_figures: error: figure '{f.name}' ({f.label}) cannot be built: missing {e}. "
-                      f"Run the campaign {f.campaign} and pass its results file.", file=sys.stderr)
+                      f"Produce it with {f.campaign} and pass the output file.", file=sys.stderr)
                 return 1
             skipped.append((f, str(e)))
             continue

@@ -1,5 +1,5 @@
 """Correlation figures: ls-dws-correlations (App. E, DWS channels) and ls-correlations (App. C/E,
-Ĉ − C over seeds); long-term-changes (App. G) has no producer yet."""
+Ĉ − C over seeds)."""
 import numpy as np
 
 from common import DWS_NOMINAL, Figure, Missing, first, need, plt
@@ -57,13 +57,7 @@ def coeff_correlations(results):
     return fig
 
 
-def long_term(results):
-    raise Missing("breathing angle and orbital angular velocity over a year: no pipeline output provides them "
-                  "(needs an orbit-quantity export from src/orbits — a pipeline change)")
-
-
 FIGURES = [
     Figure("ls-dws-correlations", CAMPAIGN_INF, dws_correlations, "fig:ls-dws-correlations"),
     Figure("ls-correlations", CAMPAIGN_INF + " + " + CAMPAIGN_MAN, coeff_correlations, "fig:ls-correlations"),
-    Figure("long-term-changes", "none yet (App. G needs an orbit export)", long_term, "fig:long-term-changes"),
 ]

@@ -81,29 +81,53 @@ def full_dws_out(results):
 
 
 def full_subtract(results):
-    r, i = need(first(results, need="timeseries", **NOMINAL_MAN), "stored time series of the nominal type-1 maneuver")
-    t = r.timeseries_tasks(i)[0]
-    for name in ("tdi/X", "tdi_subtracted/X", "tdi_no_ttl/X"):
-        if r.timeseries(t, name) is None:
-            raise Missing(f"time series '{name}' (the pipeline stores only tdi/X as a time series: it needs "
-                          "tdi_subtracted/X and tdi_no_ttl/X too — a pipeline change)")
-    fig, ax = plt.subplots(2, 2, figsize=(12, 7))
+    """Fig. ttl-full-man-subtract: TDI-X band-passed 15–70 mHz during the maneuver (left) and late in
+    the day (right); top with TTL, bottom after subtracting the TTL with the LS Ĉ and with the true C
+    (both through the DWS regressors), and the subtracted TTL signal A_true·C for scale."""
+    names = ("tdi/X", "tdi_no_ttl/X", "tdi_subtracted/X", "tdi_subtracted_true/X")
+    hits = [(r, i) for r, i in find(results, need="timeseries", **NOMINAL_MAN, ttl__mode="equal")
+            if all(r.timeseries(r.timeseries_tasks(i)[0], n) is not None for n in names)]
+    if not hits:
+        raise Missing("stored TDI time series tdi/X, tdi_no_ttl/X, tdi_subtracted/X, tdi_subtracted_true/X of the "
+                      "nominal type-1 maneuver with equal TTL (ttlsim newer than 2026-12-13 12:50, bulk.cpp)")
+    r, i = max(hits, key=lambda h: float(h[0].scenarios[h[1]]["duration"]))
+    task = r.timeseries_tasks(i)[0]
     s = r.scenarios[i]
-    tt, x, _ = r.timeseries(t, "tdi/X")
-    sub = r.timeseries(t, "tdi_subtracted/X")[1]
-    nott = r.timeseries(t, "tdi_no_ttl/X")[1]
+    tt, x, _ = r.timeseries(task, "tdi/X")
+    x0 = r.timeseries(task, "tdi_no_ttl/X")[1]
+    sub = r.timeseries(task, "tdi_subtracted/X")[1]
+    sub_true = r.timeseries(task, "tdi_subtracted_true/X")[1]
+    # Band-pass on the TDI valid range only (TDI leaves zeros at both ends).
+    ok = np.nonzero(x0 != 0)[0]
+    v = slice(ok[0] + 200, ok[-1] - 200)
+    tt = tt[v]
+    bx, b0, bs, bt = (bandpass(tt, y[v]) * 1e6 for y in (x, x0, sub, sub_true))
     a0 = s["maneuver.start"]
-    late = (tt > tt[-1] - 2000)
-    for col, m in enumerate(((tt >= a0 - 200) & (tt <= a0 + 1500), late)):
-        ax[0, col].plot(tt[m], bandpass(tt, x)[m], lw=0.6, label="with TTL")
-        ax[1, col].plot(tt[m], bandpass(tt, sub)[m], lw=0.6, label="subtracted (LS Ĉ)")
-        ax[1, col].plot(tt[m], bandpass(tt, nott)[m], lw=0.6, label="subtracted (true C)")
+    span = 2 * s["maneuver.phase_duration"] + s["maneuver.gap"]
+    fit0, fit1 = a0 + 4.5, a0 + span + 4.5 + 100.0  # maneuver_fit_window: ADC delay, TDI span (≈ 4 arms)
+    windows = ((tt >= a0 - 300) & (tt <= a0 + span + 300), (tt >= tt[-1] - 3300) & (tt <= tt[-1] - 300))
+    fig, ax = plt.subplots(2, 2, figsize=(13, 7), sharex="col")
+    for col, m in enumerate(windows):
+        ax[0, col].plot(tt[m], bx[m], lw=0.6, label="TDI-X with TTL")
+        ax[1, col].plot(tt[m], bs[m], lw=0.6, label="after subtraction, LS Ĉ")
+        ax[1, col].plot(tt[m], bt[m], lw=0.6, ls="--", label="after subtraction, true C")
+        if col == 1:
+            ax[1, col].plot(tt[m], bx[m] - b0[m], lw=0.6, color="grey", alpha=0.7, label="TTL signal A_true·C")
+        dev = bs[m] - bt[m]
+        ax[1, col].set_title(f"LS − true subtraction: RMS {np.sqrt(np.mean(dev**2)) * 1e3:.3g} nHz, "
+                             f"max {np.max(np.abs(dev)) * 1e3:.3g} nHz (band-pass)", fontsize=8)
         for a in ax[:, col]:
-            a.set_ylabel("TDI-X [Hz]")
-            a.legend(fontsize=8)
+            if col == 0:
+                for tl in (fit0, fit1):
+                    a.axvline(tl, color="k", ls="--", lw=0.8)
+            a.set_ylabel("TDI-X [µHz] (15–70 mHz)")
+            a.legend(fontsize=7, loc="upper right")
             a.grid(True, alpha=0.3)
-        ax[1, col].set_xlabel("time [s]")
-    fig.suptitle("TTL subtraction in the time domain, full maneuver (band-pass 15–70 mHz)")
+        ax[1, col].set_xlabel("time [s]" + (" (dashed: inference window)" if col == 0 else ""))
+    ax[0, 0].set_title("during the maneuver", fontsize=9)
+    ax[0, 1].set_title("late in the run, no maneuver", fontsize=9)
+    fig.suptitle(f"TTL subtraction in the time domain, full type-1 maneuver, equal {s['ttl.level'] * 1e3:g} mm/rad "
+                 f"(one seed, {s['duration']:g} s)")
     return fig
 
 

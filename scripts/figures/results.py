@@ -13,6 +13,14 @@ Figures and the reproduction report read result files only through this module:
 
 `find(results, **keys)` searches several files for scenarios whose keys equal the given values
 (dotted keys are written with '__': ttl__level=0.023).
+
+Orbit exports of `ttlsim orbits` (results-schema/README.md, "Orbit export") are read by `Orbits`:
+
+    o = Orbits("orbits.h5")
+    o.kinds                            # ['esa-trailing', 'keplerian']
+    o.series("esa-trailing", "breathing_angle", 1)   # (t [s], values, units)
+
+`open_all` opens both kinds; `orbits(results)` picks the orbit exports out of such a list.
 """
 import json
 import math
@@ -131,6 +139,30 @@ class Results:
         return [t for t in self.rows(scenario) if f"timeseries/{t}" in self.f]
 
 
+class Orbits:
+    """An orbit export of `ttlsim orbits` (root attribute generator = 'ttlsim orbits')."""
+
+    def __init__(self, path):
+        self.path = str(path)
+        self.f = h5py.File(self.path, "r")
+        if _dec(self.f.attrs.get("generator", b"")) != "ttlsim orbits" or "orbits" not in self.f:
+            raise ValueError(f"{self.path}: not a ttlsim orbits export (root attribute 'generator')")
+        self.kinds = list(self.f["orbits"])
+
+    def __repr__(self):
+        return f"Orbits({self.path!r}, {self.kinds})"
+
+    def series(self, kind, name, sc):
+        """(t [s], values, units) of orbits/<kind>/<name>/<sc>; None when absent."""
+        path = f"orbits/{kind}/{name}/{int(sc)}"
+        if path not in self.f:
+            return None
+        d = self.f[path]
+        g = self.f[f"orbits/{kind}"]
+        t = float(g.attrs["t0"]) + np.arange(d.shape[0]) / float(g.attrs["fs"])
+        return t, d[()], _dec(d.attrs.get("units", b""))
+
+
 def _match(value, want):
     if isinstance(want, float) or isinstance(value, float):
         try:
@@ -146,6 +178,8 @@ def find(results, need=None, **keys):
     want = {k.replace("__", "."): v for k, v in keys.items()}
     hits = []
     for r in results:
+        if not isinstance(r, Results):
+            continue
         for i, s in enumerate(r.scenarios):
             if all(k in s and _match(s[k], v) for k, v in want.items()) and len(r.rows(i)):
                 if need == "spectra" and not r.spectra_tasks(i):
@@ -166,5 +200,20 @@ def first(results, need=None, estimator=None, **keys):
     return max(h, key=lambda ri: (len(ri[0].rows(ri[1])), float(ri[0].scenarios[ri[1]].get("duration", 0.0))))
 
 
+def open_one(path):
+    """A campaign results file or an orbit export, told apart by their root attributes."""
+    with h5py.File(str(path), "r") as f:
+        generator = _dec(f.attrs.get("generator", b""))
+    return Orbits(path) if generator == "ttlsim orbits" else Results(path)
+
+
 def open_all(paths):
-    return [Results(p) for p in paths]
+    return [open_one(p) for p in paths]
+
+
+def campaigns(results):
+    return [r for r in results if isinstance(r, Results)]
+
+
+def orbits(results):
+    return [r for r in results if isinstance(r, Orbits)]

@@ -17,6 +17,10 @@ ls "$SRC"/campaigns/paper/smoke/*.toml | xargs -P2 -I{} bash -c \
   "$TTLSIM" "$WORK" || fail "a smoke campaign failed"
 echo "campaigns: $(( $(date +%s) - start )) s"
 
+# App. G: the orbit export over a year (daily samples, < 1 s).
+"$TTLSIM" -q orbits --orbits esa-trailing --orbits keplerian --duration 3.15e7 --step 86400 --out "$WORK/orbits.h5" \
+  || fail "ttlsim orbits failed"
+
 for f in "$SRC"/campaigns/paper/smoke/*.toml; do
   n=$(basename "$f" .toml)
   "$TTLSIM" validate "$WORK/$n.h5" > /dev/null || fail "results of $n do not validate"
@@ -26,18 +30,25 @@ done
   || { cat "$WORK/make_figures.log"; fail "make_figures.py exited $?"; }
 cat "$WORK/make_figures.log"
 
-# Every figure the smoke campaigns provide data for. Not expected: ttl-full-man-subtract (the
-# pipeline stores no subtracted TDI time series) and long-term-changes (no orbit export).
+# Every figure of the paper: the smoke campaigns and the orbit export provide data for all of them.
 expected="jitters-state jitters-sensing tdi-output ttl-sub-simple filtering ttl-inference-result
   ttl-inference-result-no-dws ttl-inference-result-man ttl-rand-coeff ttl-full-man-rand-coeff
   ttl-level-dependence ttl-dws-dependence ttl-man-single-sc-combined ttl-full-man-dws-out
-  ttl-full-man-dur-amp-dependence ls-dws-correlations ls-correlations"
+  ttl-full-man-subtract ttl-full-man-dur-amp-dependence ls-dws-correlations ls-correlations long-term-changes"
 for name in $expected; do
   for ext in png pdf; do
     [ -s "$WORK/figs/$name.$ext" ] || fail "figure $name.$ext missing or empty"
   done
 done
-grep -q "skipped 'long-term-changes'" "$WORK/make_figures.log" || fail "skipped figure not listed with a warning"
+[ "$(ls "$WORK"/figs/*.png | wc -l)" -eq "$(echo $expected | wc -w)" ] || fail "unexpected figure count"
+
+# Without --only, figures lacking data are skipped with a warning naming their campaign (exit 0).
+"$PY" "$SRC/scripts/make_figures.py" "$WORK/maneuver-single.h5" --out "$WORK/partial" > "$WORK/partial.log" 2>&1 \
+  || { cat "$WORK/partial.log"; fail "make_figures.py on one campaign exited $?"; }
+grep -q "skipped 'long-term-changes'.*ttlsim orbits" "$WORK/partial.log" || fail "skipped figure not listed with its producer"
+grep -q "skipped 'ttl-inference-result'.*campaigns/paper/inference.toml" "$WORK/partial.log" \
+  || fail "skipped figure not listed with its campaign"
+[ -s "$WORK/partial/ttl-man-single-sc-combined.png" ] || fail "the figure with data was not built"
 
 # --only with missing data: exit 1, message names the missing data and the campaign.
 "$PY" "$SRC/scripts/make_figures.py" "$WORK/maneuver-single.h5" --out "$WORK/only" --only ttl-inference-result \
