@@ -1,14 +1,18 @@
 #!/usr/bin/python3
 """Table of every number the paper states beside ours, from ttlsim campaign results files.
 
-Usage: reproduction_report.py RESULTS.h5 [RESULTS.h5 ...] [--note TEXT] > docs/reproduction.md
+Usage: reproduction_report.py RESULTS.h5 [RESULTS.h5 ...] [--note TEXT] [--explain FILE.json]
+       > docs/reproduction.md
 
 Each row: the quantity, the paper's value, ours (mean ± std over the done seeds where it is a
 per-seed number), the ratio ours/paper, the scenario it came from (campaign, seeds, duration) and a
-one-line note. Rows whose data the files lack say "not run" and name the campaign (campaigns/paper/)
-that produces them.
+one-line note on how ours is computed. `--explain` adds a column with a one-line explanation of the
+difference per quantity (JSON object: the start of the quantity's text → explanation; written by
+whoever ran the campaigns, since it interprets their numbers). Rows whose data the files lack say
+"not run" and name the campaign (campaigns/paper/) that produces them.
 """
 import argparse
+import json
 import pathlib
 import sys
 
@@ -40,7 +44,8 @@ def per_seed(r, i, name):
 
 def provenance(r, i):
     s = r.scenarios[i]
-    return f"{r.campaign}: {len(r.rows(i))} seeds × {s['duration']:g} s"
+    n = len(r.rows(i))
+    return f"{r.campaign}: {n} seed{'s' if n != 1 else ''} × {s['duration']:g} s"
 
 
 def fill(row, hit, values, scale=1.0, note=""):
@@ -115,6 +120,12 @@ def rows_for(res):
         if mh is not None:
             fill(row, mh, per_seed(*mh, q), 1e6, "on the maneuver fit window")
         out.append(row)
+    row = Row("relative RMS of LS, type-1 maneuver with the π/3 breathing angle in the TTL model (App. F)", 0.4, "%",
+              "maneuvers.toml")
+    ph = first(res, ttl__mode="equal", ttl__breathing_pi3=True, **MAN)
+    if ph is not None:
+        fill(row, ph, per_seed(*ph, "estimators/ls/rms_rel"), 100, "paper: 'still small at ~0.4 %'")
+    out.append(row)
     row = Row("π/3 breathing angle in the TTL model: RMS penalty (App. F)", 3.0, "×", "maneuvers.toml")
     ph = first(res, ttl__mode="equal", ttl__breathing_pi3=True, **MAN)
     if mh is not None and ph is not None:
@@ -160,12 +171,29 @@ def rows_for(res):
             f, x = spec(hx, "tdi/X")
             _, x0 = spec(hx, "tdi_no_ttl/X")
             if f is not None and x0 is not None:
-                band = f[(x / x0 > 1.1) & (f > 1e-3)]
-                if band.size:
-                    fill(row, hx, [band.min() if edge == 0 else band.max()], 1e3,
-                         "ours: where ASD(with TTL)/ASD(no TTL) > 1.1, same noise realisation")
+                band = ttl_band(f, x / x0)
+                if band is not None:
+                    fill(row, hx, [band[edge]], 1e3,
+                         "ours: contiguous band around the peak of ASD(with TTL)/ASD(no TTL) where it is ≥ √2 "
+                         "(TTL power ≥ noise power), same noise realisation")
         out.append(row)
     return out
+
+
+def ttl_band(f, ratio):
+    """(f_low, f_high) of the contiguous frequency range around the largest ASD ratio (above 1 mHz)
+    where the ratio, smoothed over 5 bins, is at least √2; None when it never is."""
+    sm = np.convolve(ratio, np.ones(5) / 5, mode="same")
+    ok = (sm >= np.sqrt(2)) & (f > 1e-3)
+    if not ok.any():
+        return None
+    k = int(np.argmax(np.where(f > 1e-3, sm, -np.inf)))
+    lo = hi = k
+    while lo > 0 and ok[lo - 1]:
+        lo -= 1
+    while hi < len(f) - 1 and ok[hi + 1]:
+        hi += 1
+    return f[lo], f[hi]
 
 
 def fmt(x):
@@ -179,6 +207,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("results", nargs="+")
     ap.add_argument("--note", default="", help="paragraph printed under the title (how the runs were made)")
+    ap.add_argument("--explain", help="JSON object: start of a quantity's text -> one-line explanation of the difference")
     a = ap.parse_args()
     try:
         res = open_all(a.results)
@@ -186,6 +215,17 @@ def main():
         print(f"reproduction_report: cannot read results: {e}", file=sys.stderr)
         return 2
     rows = rows_for(res)
+    explain = {}
+    if a.explain:
+        try:
+            explain = json.loads(pathlib.Path(a.explain).read_text())
+        except (OSError, ValueError) as e:
+            print(f"reproduction_report: cannot read --explain {a.explain}: {e}", file=sys.stderr)
+            return 2
+
+    def why(r):
+        return next((v for k, v in explain.items() if r.what.startswith(k)), "")
+
     print("# Reproduction of the paper's numbers\n")
     if a.note:
         print(a.note + "\n")
@@ -195,15 +235,17 @@ def main():
                                    for r in campaigns(res)) + ".\n")
     print("Ours: mean ± sample std over the done seeds of the scenario named in *source*; "
           "ratio = ours / paper. *not run*: no results for it; the campaign file in `campaigns/paper/` produces it.\n")
-    print("| quantity | paper | ours | ratio | unit | source | note |")
-    print("|---|---|---|---|---|---|---|")
+    extra = " why ours differs |" if explain else ""
+    print("| quantity | paper | ours | ratio | unit | source | how ours is computed |" + extra)
+    print("|---|---|---|---|---|---|---|" + ("---|" if explain else ""))
     for r in rows:
+        tail = f" {why(r)} |" if explain else ""
         if r.ours is None:
-            print(f"| {r.what} | {fmt(r.paper)} | not run | | {r.unit} | campaigns/paper/{r.campaign} | |")
+            print(f"| {r.what} | {fmt(r.paper)} | not run | | {r.unit} | campaigns/paper/{r.campaign} | |" + tail)
             continue
         ours = fmt(r.ours) + (f" ± {fmt(r.std)}" if r.std is not None else "")
         ratio = fmt(r.ours / r.paper) if r.paper else ""
-        print(f"| {r.what} | {fmt(r.paper)} | {ours} | {ratio} | {r.unit} | {r.src} | {r.note} |")
+        print(f"| {r.what} | {fmt(r.paper)} | {ours} | {ratio} | {r.unit} | {r.src} | {r.note} |" + tail)
     return 0
 
 

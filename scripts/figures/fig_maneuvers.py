@@ -4,6 +4,7 @@ import numpy as np
 from scipy import signal
 
 from common import DWS_NOMINAL, Figure, Missing, find, first, need, plt
+from results import use
 
 CAMPAIGN_SINGLE = "campaigns/paper/maneuver-single.toml"
 CAMPAIGN_MAN = "campaigns/paper/maneuvers.toml"
@@ -90,22 +91,25 @@ def full_subtract(results):
     if not hits:
         raise Missing("stored TDI time series tdi/X, tdi_no_ttl/X, tdi_subtracted/X, tdi_subtracted_true/X of the "
                       "nominal type-1 maneuver with equal TTL (ttlsim newer than 2026-12-13 12:50, bulk.cpp)")
-    r, i = max(hits, key=lambda h: float(h[0].scenarios[h[1]]["duration"]))
+    r, i = use(*max(hits, key=lambda h: float(h[0].scenarios[h[1]]["duration"])))
     task = r.timeseries_tasks(i)[0]
     s = r.scenarios[i]
     tt, x, _ = r.timeseries(task, "tdi/X")
     x0 = r.timeseries(task, "tdi_no_ttl/X")[1]
     sub = r.timeseries(task, "tdi_subtracted/X")[1]
     sub_true = r.timeseries(task, "tdi_subtracted_true/X")[1]
-    # Band-pass on the TDI valid range only (TDI leaves zeros at both ends).
+    # Band-pass on the TDI valid range only (TDI leaves zeros at both ends), then drop the filter's
+    # ringing at both ends (750 s in the paper, App. B; 1000 s here).
     ok = np.nonzero(x0 != 0)[0]
-    v = slice(ok[0] + 200, ok[-1] - 200)
+    v = slice(ok[0], ok[-1])
     tt = tt[v]
     bx, b0, bs, bt = (bandpass(tt, y[v]) * 1e6 for y in (x, x0, sub, sub_true))
     a0 = s["maneuver.start"]
     span = 2 * s["maneuver.phase_duration"] + s["maneuver.gap"]
     fit0, fit1 = a0 + 4.5, a0 + span + 4.5 + 100.0  # maneuver_fit_window: ADC delay, TDI span (≈ 4 arms)
-    windows = ((tt >= a0 - 300) & (tt <= a0 + span + 300), (tt >= tt[-1] - 3300) & (tt <= tt[-1] - 300))
+    t_end = tt[-1] - 1000.0
+    late0 = max(fit1 + 300.0, t_end - 1200.0)  # after the maneuver has rung down, as late as possible
+    windows = ((tt >= a0 - 300) & (tt <= a0 + span + 300), (tt >= late0) & (tt <= t_end))
     fig, ax = plt.subplots(2, 2, figsize=(13, 7), sharex="col")
     for col, m in enumerate(windows):
         ax[0, col].plot(tt[m], bx[m], lw=0.6, label="TDI-X with TTL")
@@ -146,7 +150,7 @@ def dur_amp(results):
         x = np.array(sorted(pts))
         ms = []
         for xx in x:
-            r, i = pts[xx]
+            r, i = use(*pts[xx])
             v = r.task("estimators/ls/rms")[r.rows(i)]
             v = v[np.isfinite(v)]
             ms.append((v.mean(), v.std(ddof=1) if len(v) > 1 else 0.0))

@@ -4,7 +4,7 @@ an orbit export of `ttlsim orbits` (results-schema/README.md, "Orbit export").""
 import numpy as np
 
 from common import Figure, Missing, plt
-from results import orbits
+from results import orbits, use
 
 COMMAND = "ttlsim orbits --orbits esa-trailing --orbits keplerian --duration 3.15e7 --step 86400 --out orbits.h5"
 YEAR = 3.15581e7  # s, sidereal year
@@ -22,6 +22,7 @@ def long_term(results):
     for kind in ("esa-trailing", "keplerian"):
         if kind not in kinds:
             continue
+        use(kinds[kind], kind)
         for i, c in zip((1, 2, 3), ("C0", "C1", "C2")):
             t, phi, _ = kinds[kind].series(kind, "breathing_angle", i)
             ax[0].plot(t / DAY, np.degrees(phi / 2), STYLE[kind], color=c, lw=1.2, label=f"{LABEL[kind]}, SC {i}")

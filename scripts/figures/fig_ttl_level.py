@@ -3,6 +3,7 @@ ttl-dws-dependence."""
 import numpy as np
 
 from common import DWS_NOMINAL, Figure, Missing, dws_label, find, plt
+from results import use
 
 CAMPAIGN_LEVEL = "campaigns/paper/ttl-level.toml"
 CAMPAIGN_DWS = "campaigns/paper/dws-dependence.toml"
@@ -24,7 +25,7 @@ def sweep(results, key, est, **keys):
     if not per_file:
         return []
     best = max(per_file.values(), key=len)
-    return [(x,) + best[x] for x in sorted(best)]
+    return [(x,) + use(*best[x]) for x in sorted(best)]
 
 
 def _stat(r, i, est, q):

@@ -190,6 +190,35 @@ def find(results, need=None, **keys):
     return hits
 
 
+_USED = []
+
+
+def use(r, i):
+    """Record that a figure drew on scenario i of r (an Orbits export: i = the orbit kind), for the
+    per-figure source list of make_figures.py; returns (r, i)."""
+    _USED.append((r, i))
+    return r, i
+
+
+def take_used():
+    """Distinct sources recorded since the last call, one line each: campaign, scenario index, done
+    seeds × duration, seeds with stored bulk arrays."""
+    out = []
+    for r, i in _USED:
+        if isinstance(r, Orbits):
+            line = f"orbit export `{r.path.rsplit('/', 1)[-1]}` ({i})"
+        else:
+            sc = r.scenarios[i]
+            bulk = len(r.spectra_tasks(i)) or len(r.timeseries_tasks(i))
+            n = len(r.rows(i))
+            line = (f"`{r.campaign}` scenario {i}: {n} seed{'s' if n != 1 else ''} × {float(sc.get('duration', 0)):g} s"
+                    + (f" (spectra/time series from {bulk} seed{'s' if bulk != 1 else ''})" if bulk else ""))
+        if line not in out:
+            out.append(line)
+    _USED.clear()
+    return out
+
+
 def first(results, need=None, estimator=None, **keys):
     """The best match of find(): the scenario with the most done seeds, then the longest duration
     (so a smoke or probe file passed alongside a paper campaign never wins); `estimator` requires
@@ -197,7 +226,7 @@ def first(results, need=None, estimator=None, **keys):
     h = [(r, i) for r, i in find(results, need=need, **keys) if estimator is None or r.has_estimator(i, estimator)]
     if not h:
         return None
-    return max(h, key=lambda ri: (len(ri[0].rows(ri[1])), float(ri[0].scenarios[ri[1]].get("duration", 0.0))))
+    return use(*max(h, key=lambda ri: (len(ri[0].rows(ri[1])), float(ri[0].scenarios[ri[1]].get("duration", 0.0)))))
 
 
 def open_one(path):
