@@ -107,10 +107,15 @@ def ttl_sub_simple(results):
                    f"stored spectra of equal 23 mm/rad TTL at dws_noise = {n:g} rad/√Hz")
         r, i = hit
         est = r.scenarios[i]["estimators"][0]
-        for name, label in (("tdi/X", "with TTL"), ("tdi_subtracted/X", f"TTL subtracted ({est} Ĉ)"),
-                            ("tdi_no_ttl/X", "no TTL (= subtraction with true C)")):
+        curves = [("tdi/X", "with TTL"), ("tdi_subtracted/X", f"TTL subtracted ({est} Ĉ)")]
+        # The true C through the DWS regressors (which carry their readout noise): stored by ttlsim
+        # from 2026-12-13 on; older results show only the no-TTL readout.
+        if r.spectrum(r.spectra_tasks(i)[0], "tdi_subtracted_true/X") is not None:
+            curves.append(("tdi_subtracted_true/X", "TTL subtracted (true C)"))
+        curves.append(("tdi_no_ttl/X", "no TTL"))
+        for name, label in curves:
             f, asd = _spec(r, i, name)
-            a.loglog(f, asd / NU0, label=label, lw=1)
+            a.loglog(f, asd / NU0, label=label, lw=1, ls="--" if "true C" in label else "-")
         a.loglog(f, requirement_x2(f), "k", lw=1.2, label="noise requirement")
         a.set_ylabel("TDI-X ASD [1/√Hz]")
         a.set_title(dws_label(n), fontsize=9)

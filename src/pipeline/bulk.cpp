@@ -71,7 +71,7 @@ void add_bulk(const PreparedSimulation& sim, const PreparedFit& fit, const Analy
   if (subtracted)
     for (std::size_t ch = 0; ch < 3; ++ch) {
       sub_hat[ch] = subtract(with_ttl, dws_cols, r.estimators.front().c_hat, channel_of[ch]);
-      if (req.want_timeseries) sub_true[ch] = subtract(with_ttl, dws_cols, r.c_true, channel_of[ch]);
+      sub_true[ch] = subtract(with_ttl, dws_cols, r.c_true, channel_of[ch]);
     }
 
   if (req.want_timeseries) {
@@ -111,9 +111,13 @@ void add_bulk(const PreparedSimulation& sim, const PreparedFit& fit, const Analy
     for (std::size_t ch = 0; ch < 3; ++ch)
       r.spectra.push_back(
           asd_of("tdi_no_ttl/" + channel_name[ch], "Hz", valid(no_ttl.*channel_of[ch]), fs, navg));
-    if (subtracted)
+    if (subtracted) {
       for (std::size_t ch = 0; ch < 3; ++ch)
         r.spectra.push_back(asd_of("tdi_subtracted/" + channel_name[ch], "Hz", valid(sub_hat[ch]), fs, navg));
+      for (std::size_t ch = 0; ch < 3; ++ch)
+        r.spectra.push_back(
+            asd_of("tdi_subtracted_true/" + channel_name[ch], "Hz", valid(sub_true[ch]), fs, navg));
+    }
     const std::size_t skip = fit.problem.segment.filter_first;  // closed-loop start-up excluded
     for (const closedloop::Series& s : d.loop.series)
       r.spectra.push_back(asd_of(

@@ -12,7 +12,9 @@ namespace ttlsim::pipeline {
 // estimator's Ĉ through the 24 DWS regressor columns) and tdi_subtracted_true/{X,Y,Z} (the same
 // with the true C): Results, Fig. ttl-full-man-subtract.
 // Spectra (Nuttall4, N_avg = spectra.navg, over the TDI valid range): tdi/{X,Y,Z},
-// tdi_no_ttl/{X,Y,Z}, tdi_subtracted/{X,Y,Z} and every closed-loop channel.
+// tdi_no_ttl/{X,Y,Z}, tdi_subtracted/{X,Y,Z}, tdi_subtracted_true/{X,Y,Z} (Fig. ttl-sub-simple: the
+// true C through the DWS regressors adds their readout noise above ~200 mHz) and every closed-loop
+// channel.
 void add_bulk(const PreparedSimulation& sim, const PreparedFit& fit, const AnalysisRequest& req,
               TaskResult& r);
 

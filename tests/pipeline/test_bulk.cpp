@@ -38,14 +38,27 @@ class BulkSeries : public ::testing::Test {
     req.config.transient = 1000.0;
     req.config.margin = 1000.0;
     req.want_timeseries = true;
+    req.want_spectra = true;
     req_ = req;
     result_ = std::make_unique<TaskResult>(analyse(*sim_, req));
     for (const TimeSeries& t : result_->timeseries) series_[t.name] = &t;
+    for (const Spectrum& sp : result_->spectra) spectra_[sp.name] = &sp;
   }
   static void TearDownTestSuite() {
     result_.reset();
     sim_.reset();
     series_.clear();
+    spectra_.clear();
+  }
+  // Mean of the ASD ratio a/b over [f0, f1].
+  static double asd_ratio(const std::string& a, const std::string& b, double f0, double f1) {
+    const Spectrum& x = *spectra_.at(a);
+    const Spectrum& y = *spectra_.at(b);
+    double sum = 0;
+    int n = 0;
+    for (std::size_t k = 0; k < x.f.size(); ++k)
+      if (x.f[k] >= f0 && x.f[k] <= f1) sum += x.asd[k] / y.asd[k], ++n;
+    return sum / n;
   }
   static const SimulationData& data() { return sim_->data(); }
   static const std::vector<double>& get(const std::string& name) {
@@ -91,6 +104,7 @@ class BulkSeries : public ::testing::Test {
   static inline AnalysisRequest req_;
   static inline std::unique_ptr<TaskResult> result_;
   static inline std::map<std::string, const TimeSeries*> series_;
+  static inline std::map<std::string, const Spectrum*> spectra_;
 };
 
 TEST_F(BulkSeries, AllTdiSeriesStoredWithUnitsOnTheOutputGrid) {
@@ -166,6 +180,24 @@ TEST_F(BulkSeries, LsSubtractionRemovesTheInBandTtl) {
   EXPECT_LT(left_ls, 0.5 * ttl);
   EXPECT_LT(left_true, 0.5 * ttl);
   EXPECT_NEAR(left_ls, left_true, 0.1 * left_true);
+}
+
+// Fig. ttl-sub-simple: subtracting through the DWS regressors removes most of the TTL where it
+// dominates (15–70 mHz), the LS Ĉ as well as the true C, and above ~200 mHz both add the DWS readout
+// noise times C, which at 23 mm/rad and nominal noise exceeds the readout without TTL.
+TEST_F(BulkSeries, SubtractionSpectraAddReadoutNoiseAboveTheBand) {
+  const double ttl_in_band = asd_ratio("tdi/X", "tdi_no_ttl/X", 15e-3, 70e-3);
+  const double true_in_band = asd_ratio("tdi_subtracted_true/X", "tdi_no_ttl/X", 15e-3, 70e-3);
+  const double ls_in_band = asd_ratio("tdi_subtracted/X", "tdi_no_ttl/X", 15e-3, 70e-3);
+  const double true_high = asd_ratio("tdi_subtracted_true/X", "tdi_no_ttl/X", 0.3, 1.0);
+  const double ls_high = asd_ratio("tdi_subtracted/X", "tdi_no_ttl/X", 0.3, 1.0);
+  std::cout << "ASD ratios to no TTL in 15–70 mHz: with TTL " << ttl_in_band << ", true-C subtraction "
+            << true_in_band << ", LS " << ls_in_band << "; in 0.3–1 Hz: true-C " << true_high << ", LS "
+            << ls_high << "\n";
+  EXPECT_LT(true_in_band, 0.5 * ttl_in_band);
+  EXPECT_NEAR(ls_in_band, true_in_band, 0.1 * true_in_band);
+  EXPECT_GT(true_high, 1.3);
+  EXPECT_NEAR(ls_high, true_high, 0.1 * true_high);
 }
 
 }  // namespace
