@@ -172,16 +172,24 @@ def _match(value, want):
     return value == want
 
 
+# Study switches and their default: a scenario that sets one away from its default is only found when
+# the caller asks for that value (files of builds before the key existed lack it: the default).
+STUDY_DEFAULTS = {"dynamics.tm_coupling": True}
+
+
 def find(results, need=None, **keys):
     """All (Results, scenario index) whose scenario keys match `keys` ('__' for '.') and that have
-    at least one done task; `need` = 'spectra' / 'timeseries' also requires stored bulk arrays."""
+    at least one done task; `need` = 'spectra' / 'timeseries' also requires stored bulk arrays.
+    Keys of STUDY_DEFAULTS not given must have their default value (or be absent)."""
     want = {k.replace("__", "."): v for k, v in keys.items()}
+    defaults = {k: v for k, v in STUDY_DEFAULTS.items() if k not in want}
     hits = []
     for r in results:
         if not isinstance(r, Results):
             continue
         for i, s in enumerate(r.scenarios):
-            if all(k in s and _match(s[k], v) for k, v in want.items()) and len(r.rows(i)):
+            if (all(k in s and _match(s[k], v) for k, v in want.items())
+                    and all(_match(s.get(k, v), v) for k, v in defaults.items()) and len(r.rows(i))):
                 if need == "spectra" and not r.spectra_tasks(i):
                     continue
                 if need == "timeseries" and not r.timeseries_tasks(i):
