@@ -119,9 +119,12 @@ Plan make_plan(const CampaignSpec& spec, const std::string* result_version) {
   for (auto& u : plan.units) {
     std::sort(u.tasks.begin(), u.tasks.end());
     const auto& first = plan.scenarios[plan.tasks[u.tasks.front()].scenario];
-    u.cost_seconds = pipe.simulate_seconds(first.simulation);
+    std::vector<pipeline::VariantCost> variants;
     for (auto t : u.tasks)
-      u.cost_seconds += pipe.analyse_seconds(plan.scenarios[plan.tasks[t].scenario].analysis);
+      variants.push_back({&plan.scenarios[plan.tasks[t].scenario].analysis, u.seed_index < plan.spectra_seeds,
+                          u.seed_index < plan.timeseries_seeds});
+    u.cost_seconds =
+        pipe.simulate_seconds(first.simulation) + pipe.analyse_seconds(first.simulation, variants);
     plan.cpu_seconds += u.cost_seconds;
     plan.peak_memory_bytes = std::max(plan.peak_memory_bytes, pipe.peak_memory_bytes(first.simulation));
   }

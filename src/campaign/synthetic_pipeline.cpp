@@ -314,8 +314,9 @@ double SyntheticPipeline::simulate_seconds(const pipeline::Scenario& s) const {
   return number(s, "synthetic.sleep") + number(s, "synthetic.samples") * 24 * 1e-8;
 }
 
-double SyntheticPipeline::analyse_seconds(const pipeline::Scenario&) const {
-  return 256 * fit_seconds_per_row;
+double SyntheticPipeline::analyse_seconds(const pipeline::Scenario&,
+                                          const std::vector<pipeline::VariantCost>& variants) const {
+  return static_cast<double>(variants.size()) * 256 * fit_seconds_per_row;
 }
 
 double SyntheticPipeline::peak_memory_bytes(const pipeline::Scenario& s) const {

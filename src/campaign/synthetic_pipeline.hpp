@@ -27,7 +27,8 @@ class SyntheticPipeline final : public TaskPipeline {
                                const pipeline::Deadline& deadline) const override;
   std::vector<std::string> estimators(const pipeline::Scenario& analysis) const override;
   double simulate_seconds(const pipeline::Scenario& simulation) const override;
-  double analyse_seconds(const pipeline::Scenario& analysis) const override;
+  double analyse_seconds(const pipeline::Scenario& simulation,
+                         const std::vector<pipeline::VariantCost>& variants) const override;
   double peak_memory_bytes(const pipeline::Scenario& simulation) const override;
 
  private:

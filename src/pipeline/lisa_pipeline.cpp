@@ -1,6 +1,10 @@
 #include "pipeline/lisa_pipeline.hpp"
 
+#include <set>
+#include <tuple>
+
 #include "pipeline/analyse.hpp"
+#include "pipeline/lisa_config.hpp"
 #include "pipeline/lisa_keys.hpp"
 
 namespace ttlsim::pipeline {
@@ -21,9 +25,20 @@ double duration_of(const Scenario& s) {
 // seconds at load 6–8 on the 2 shared cores), per simulated day on one core: closed loop +
 // instrument 16–20 s plus 0.6 s of TDI inputs (PreparedSimulation); assemble + solve 9–11 s;
 // peak RSS 1.65–1.7 GiB per simulated day (linear in duration).
+// One more coefficient set on an assembled fit: 0.020 s; the bulk spectra (123 Welch ASDs) 4.7 s.
 constexpr double simulate_seconds_per_day = 19.0;
 constexpr double assemble_seconds_per_day = 10.0;
+constexpr double coefficient_set_seconds_per_day = 0.02;
+constexpr double spectra_seconds_per_day = 4.7;
 constexpr double bytes_per_day = 1.8e9;
+
+// What PreparedSimulation caches a fit by (filter, window, basis): variants that agree on it share
+// one assembly.
+auto fit_identity(const AnalysisConfig& a) {
+  return std::make_tuple(a.filter_order, a.f_low, a.f_high, a.zero_phase, a.margin, a.transient,
+                         a.window ? a.window->t0 : -1.0, a.window ? a.window->t1 : -1.0,
+                         a.basis == inference::Basis::aet);
+}
 
 }  // namespace
 
@@ -57,8 +72,19 @@ std::vector<std::string> LisaPipeline::estimators(const Scenario& analysis) cons
 double LisaPipeline::simulate_seconds(const Scenario& simulation) const {
   return simulate_seconds_per_day * duration_of(simulation) / 86400.0;
 }
-// The first variant of a simulation assembles the fit (the rest reuse it): the worst case.
-double LisaPipeline::analyse_seconds(const Scenario&) const { return assemble_seconds_per_day; }
+// The first variant with a given filter/window/basis assembles the fit; the others only solve.
+double LisaPipeline::analyse_seconds(const Scenario& simulation,
+                                     const std::vector<VariantCost>& variants) const {
+  std::set<decltype(fit_identity(AnalysisConfig{}))> fits;
+  double per_day = 0;
+  for (const VariantCost& v : variants) {
+    const AnalysisConfig a = analysis_config(*v.analysis);
+    per_day +=
+        fits.insert(fit_identity(a)).second ? assemble_seconds_per_day : coefficient_set_seconds_per_day;
+    if (v.spectra) per_day += spectra_seconds_per_day;
+  }
+  return per_day * duration_of(simulation) / 86400.0;
+}
 double LisaPipeline::peak_memory_bytes(const Scenario& simulation) const {
   return bytes_per_day * duration_of(simulation) / 86400.0;
 }

@@ -13,6 +13,14 @@
 
 namespace ttlsim::pipeline {
 
+// One analysis variant of a work unit as the cost model sees it: its values and the bulk output
+// the runner will ask of it (AnalysisSpec::want_spectra / want_timeseries).
+struct VariantCost {
+  const Scenario* analysis = nullptr;
+  bool spectra = false;
+  bool timeseries = false;
+};
+
 // What simulate() hands to analyse(): owned by the runner, opaque to it.
 class Simulation {
  public:
@@ -36,8 +44,11 @@ class TaskPipeline {
   virtual std::vector<std::string> estimators(const Scenario& analysis) const = 0;
 
   // Cost model (planning, longest-first scheduling): CPU seconds and peak bytes on one worker.
+  // analyse_seconds() prices all variants of one work unit together, so a pipeline that shares
+  // work between variants (the fit of one simulation) charges it once.
   virtual double simulate_seconds(const Scenario& simulation) const = 0;
-  virtual double analyse_seconds(const Scenario& analysis) const = 0;
+  virtual double analyse_seconds(const Scenario& simulation,
+                                 const std::vector<VariantCost>& variants) const = 0;
   virtual double peak_memory_bytes(const Scenario& simulation) const = 0;
 };
 

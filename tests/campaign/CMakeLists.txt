@@ -1,6 +1,7 @@
 # Campaign runner tests: unit tests (GoogleTest) and shell-driven integration tests under mpirun.
 ttlsim_test(NAME campaign_keys SOURCES test_keys.cpp DEPS ttlsim::campaign LABELS unit TIMEOUT 60)
 ttlsim_test(NAME campaign_spec SOURCES test_spec.cpp DEPS ttlsim::campaign LABELS unit TIMEOUT 60)
+ttlsim_test(NAME campaign_plan_cost SOURCES test_plan_cost.cpp DEPS ttlsim::campaign LABELS unit TIMEOUT 60)
 ttlsim_test(NAME campaign_single_task SOURCES test_single_task.cpp DEPS ttlsim::campaign LABELS unit TIMEOUT 60)
 
 # Shell-driven integration tests: run the ttlsim executable, under mpirun where it matters.
