@@ -40,6 +40,11 @@ class Section {
   double positive(const std::string& key, const std::string& unit) {
     return number(key, 0.0, HUGE_VAL, "a finite number > 0 [" + unit + "]", true);
   }
+  bool boolean(const std::string& key) {
+    const toml::node* n = get(key, "true or false");
+    if (!n->is_boolean()) fail(full(key), "not a boolean", "true or false");
+    return n->value<bool>().value();
+  }
   // Noise levels: zero switches a noise off; negative is an error.
   double noise(const std::string& key, const std::string& unit) {
     return number(key, 0.0, HUGE_VAL, "a finite ASD >= 0 [" + unit + "]");
@@ -171,6 +176,7 @@ Parameters load_parameters(const std::filesystem::path& path) {
   p.plant.test_mass.side = tm.positive("side", "m");
   // |K| beyond 1e-4 s⁻² is two orders above LISA Pathfinder's stiffness: a unit error.
   p.plant.test_mass.stiffness = tm.number("stiffness", -1e-4, 1e-4, "a number in [-1e-4, 1e-4] [1/s²]");
+  p.plant.test_mass.coupling = tm.boolean("coupling");
   tm.finish();
 
   Section se(root, "noise.sensing", file);

@@ -35,6 +35,10 @@ struct TestMassParameters {
   double mass = 0.0;       // m_tm [kg]
   double side = 0.0;       // cube edge [m]
   double stiffness = 0.0;  // K per unit mass [1/s²]; ẍ = … − K·x, so K < 0 is destabilising
+  // The cross-coupling terms of the TM relative EOM named in Results: Exp. 2, −Σf_B/m_B and
+  // −ω̇_B/J × r_H/B (the spacecraft's force and angular acceleration seen by the TM). false is a study
+  // switch: the TMs then move with their housings instead of falling freely.
+  bool coupling = true;
 };
 
 struct PlantParameters {

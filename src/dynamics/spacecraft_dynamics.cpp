@@ -120,7 +120,7 @@ PlantState SpacecraftDynamics::derivative(const StepInputs& in, double t, const 
     const Vec3 arm = r_h_[i] + xi;
     Vec3 a = f_tm_b[i] / p_.test_mass.mass - p_.test_mass.stiffness * xi - w_tot.cross(w_tot.cross(arm)) -
              2.0 * w_tot.cross(vi) - w_tot_dot.cross(xi);
-    if (options_.tm_coupling) a -= a_sc + w_tot_dot.cross(r_h_[i]);
+    if (options_.tm_coupling && p_.test_mass.coupling) a -= a_sc + w_tot_dot.cross(r_h_[i]);
     tm_position(dx, i) = vi;
     tm_velocity(dx, i) = a;
   }

@@ -48,6 +48,8 @@ struct StepInputs {
 struct DynamicsOptions {
   // The two test-mass coupling terms named in Results: Exp. 2: the spacecraft acceleration
   // −Σf_B/m_B and the Euler term −ω̇ × r_H/B. Off: the TMs do not see the spacecraft's motion.
+  // The terms are applied when both this and PlantParameters::test_mass.coupling (params file,
+  // scenario key dynamics.tm_coupling) are true.
   bool tm_coupling = true;
 };
 

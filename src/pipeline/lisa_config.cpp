@@ -35,6 +35,7 @@ SimConfig sim_config(const Scenario& s) {
   c.orbits_dir = str(s, "orbits_dir");
   c.orbit_step = num(s, "orbit_step");
   c.params = str(s, "params");
+  c.tm_coupling = flag(s, "dynamics.tm_coupling");
   c.breathing_pi3 = flag(s, "ttl.breathing_pi3");
   c.maneuver.type = str(s, "maneuver.type");
   c.maneuver.amplitude = num(s, "maneuver.amplitude");

@@ -29,6 +29,7 @@ struct SimConfig {
   std::filesystem::path orbits_dir;
   double orbit_step = 600.0;
   std::filesystem::path params;  // empty: default_parameter_path()
+  bool tm_coupling = true;       // sets params [test_mass] coupling (Results: Exp. 2 cross-coupling)
   bool breathing_pi3 = false;
   ManeuverKeys maneuver;
 };

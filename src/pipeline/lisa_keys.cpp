@@ -86,6 +86,9 @@ std::vector<KeySpec> make_keys() {
              true),
       other("params", Kind::string, Axis::simulation, std::string(), -inf, {},
             "parameter file (\"\": params/lisa.toml of the source tree or $TTLSIM_PARAMS)", std::string()),
+      boolean("dynamics.tm_coupling", sim, true,
+              "Results: Exp. 2: TM EOM terms −Σf_B/m_B and −ω̇ × r_H/B (false: the TMs do not see the "
+              "spacecraft's force and angular acceleration; overrides params [test_mass] coupling)"),
       boolean("ttl.breathing_pi3", sim, false,
               "App. F: the TTL term uses MOSA rates computed with the breathing angle fixed at π/3"),
       choice("maneuver.type", sim, {"none", "single", "type1", "type2"}, "none",

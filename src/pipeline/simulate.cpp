@@ -121,6 +121,7 @@ SimulationData simulate(const SimConfig& cfg, NoiseKey key, const Deadline& dead
   cc.params = load_parameters(params_file);
   cc.dfacs = control::load_dfacs(params_file);
   cc.params.sensing.dws_eta = cc.params.sensing.dws_phi = cfg.dws_noise;
+  cc.params.plant.test_mass.coupling = cfg.tm_coupling;
   cc.noise = cfg.dfacs_noise;
   cc.orbit_step = cfg.orbit_step;
   cc.maneuver = maneuver_config(cfg.maneuver);
