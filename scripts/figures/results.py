@@ -228,13 +228,22 @@ def take_used():
 
 
 def first(results, need=None, estimator=None, **keys):
-    """The best match of find(): the scenario with the most done seeds, then the longest duration
-    (so a smoke or probe file passed alongside a paper campaign never wins); `estimator` requires
-    that estimator to be evaluated."""
+    """The best match of find(): the scenario with the most done seeds (with need: the most seeds
+    that stored the bulk arrays), then the longest duration (so a smoke or probe file passed alongside
+    a paper campaign never wins, and a spectrum comes from the longest run); `estimator` requires that
+    estimator to be evaluated."""
     h = [(r, i) for r, i in find(results, need=need, **keys) if estimator is None or r.has_estimator(i, estimator)]
     if not h:
         return None
-    return use(*max(h, key=lambda ri: (len(ri[0].rows(ri[1])), float(ri[0].scenarios[ri[1]].get("duration", 0.0)))))
+
+    def seeds(r, i):
+        if need == "spectra":
+            return len(r.spectra_tasks(i))
+        if need == "timeseries":
+            return len(r.timeseries_tasks(i))
+        return len(r.rows(i))
+
+    return use(*max(h, key=lambda ri: (seeds(*ri), float(ri[0].scenarios[ri[1]].get("duration", 0.0)))))
 
 
 def open_one(path):
