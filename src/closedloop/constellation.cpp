@@ -21,8 +21,11 @@ struct WhiteChannel {
   double sigma;
   std::vector<double> w;
   void fill(std::size_t n) {
-    w.assign(n, 0.0);
-    if (sigma == 0.0) return;
+    if (sigma == 0.0) {
+      w.assign(n, 0.0);
+      return;
+    }
+    w.resize(n);
     stream.gaussian(w);
     for (double& v : w) v *= sigma;
   }
@@ -158,7 +161,8 @@ struct Constellation::Spacecraft {
         out[channel::state + static_cast<std::size_t>(a)][j] = alpha(a);
         out[channel::state + 3 + static_cast<std::size_t>(a)][j] = omega(a);
       }
-      const dynamics::Mat3 t_ob = dynamics::T_BO(alpha).transpose();
+      const dynamics::Mat3 t_bo = dynamics::T_BO(alpha);
+      const dynamics::Mat3 t_ob = t_bo.transpose();
       const dynamics::Vec3 v_sc = dynamics::sc_velocity(x);
       for (std::size_t l = 0; l < 2; ++l) {
         const std::size_t b = n_sc_channels + n_mosa_channels * l;
@@ -169,8 +173,9 @@ struct Constellation::Spacecraft {
           out[b + channel::state + 3 + static_cast<std::size_t>(a)][j] = mw(a);
         }
         const double half = dynamics::half_breathing_angle(l, orb.breathing_angle);
-        const sensing::DwsAngles truth = sensing::dws_nonlinear(alpha, ma(1), ma(2), half);
-        const sensing::DwsAngles truth_rate = sensing::dws_rates(x, l, orb.breathing_angle);
+        // The loop's readout of x: its noise-free angles are dws_nonlinear(α, η_l, φ_l, φ_b^±).
+        const sensing::DwsAngles& truth = loop.readout().dws.truth[l];
+        const sensing::DwsAngles truth_rate = sensing::dws_rates(x, l, orb.breathing_angle, t_bo);
         const sensing::DwsAngles& measured = loop.readout().dws.mosa[l];
         out[b + channel::dws_eta][j] = measured.eta;
         out[b + channel::dws_phi][j] = measured.phi;
@@ -181,7 +186,7 @@ struct Constellation::Spacecraft {
         out[b + channel::mosa_eta_rate][j] = truth_rate.eta;
         out[b + channel::mosa_phi_rate][j] = truth_rate.phi;
         if (!pi3.empty()) {
-          const sensing::DwsAngles r3 = sensing::dws_rates(x, l, constants::pi / 3.0);
+          const sensing::DwsAngles r3 = sensing::dws_rates(x, l, constants::pi / 3.0, t_bo);
           pi3[2 * l][j] = r3.eta;
           pi3[2 * l + 1][j] = r3.phi;
         }

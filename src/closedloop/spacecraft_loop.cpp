@@ -48,10 +48,10 @@ void SpacecraftLoop::step(const dynamics::OrbitInput& orbit, const StepNoise& n,
   dfacs_.mosa.step(raw_ang_, Eigen::Matrix<double, 1, 1>::Constant(g.mosa), out_mosa_);
   dfacs_.drag_free.step(raw_tra_, g.drag_free, out_df_);
   dfacs_.suspension.step(raw_tra_, g.suspension, out_su_);
-  out_att_.noalias() += dfacs_.attitude.noise_matrix() * n.torque;
-  out_mosa_.noalias() += dfacs_.mosa.noise_matrix() * Eigen::Matrix<double, 1, 1>::Constant(n.mosa_torque);
-  out_df_.noalias() += dfacs_.drag_free.noise_matrix() * n.thrust;
-  out_su_.noalias() += dfacs_.suspension.noise_matrix() * n.grs_force;
+  dfacs_.attitude.add_noise(n.torque, out_att_);
+  dfacs_.mosa.add_noise(Eigen::Matrix<double, 1, 1>::Constant(n.mosa_torque), out_mosa_);
+  dfacs_.drag_free.add_noise(n.thrust, out_df_);
+  dfacs_.suspension.add_noise(n.grs_force, out_su_);
   act_.thrust_torque = out_att_;
   act_.thrust_force = out_df_;
   for (std::size_t i = 0; i < 2; ++i) {

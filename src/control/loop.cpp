@@ -10,6 +10,7 @@ Loop::Loop(const LoopConfig& cfg)
       input_matrix_(cfg.input_matrix),
       output_matrix_(cfg.output_matrix),
       noise_matrix_(cfg.noise_matrix),
+      noise_rows_(cfg.noise_matrix),
       in_(cfg.input_matrix.cols() + cfg.input_matrix.rows()),
       zero_guidance_(Eigen::VectorXd::Zero(cfg.input_matrix.rows())) {
   Eigen::MatrixXd error(n_axes(), n_raw() + n_axes());  // e = guidance − input_matrix·raw
@@ -29,6 +30,14 @@ void Loop::step(const Eigen::Ref<const Eigen::VectorXd>& raw,
 
 void Loop::step(const Eigen::Ref<const Eigen::VectorXd>& raw, Eigen::Ref<Eigen::VectorXd> output) {
   step(raw, zero_guidance_, output);
+}
+
+void Loop::add_noise(const Eigen::Ref<const Eigen::VectorXd>& noise,
+                     Eigen::Ref<Eigen::VectorXd> output) const {
+  if (noise.size() != noise_matrix_.cols() || output.size() != n_outputs() || noise.innerStride() != 1 ||
+      output.innerStride() != 1)
+    throw std::invalid_argument(std::string("Loop ") + loop_name(id_) + ": wrong noise or output size");
+  noise_rows_.add(noise.data(), output.data());
 }
 
 void Loop::reset() { combined_.reset(); }

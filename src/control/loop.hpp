@@ -20,6 +20,8 @@ class Loop {
   Eigen::Index n_raw() const { return input_matrix_.cols(); }
   Eigen::Index n_outputs() const { return output_matrix_.rows(); }
   const Eigen::MatrixXd& noise_matrix() const { return noise_matrix_; }
+  // output += noise_matrix()·noise, with the bits of the dense product (SparseRows).
+  void add_noise(const Eigen::Ref<const Eigen::VectorXd>& noise, Eigen::Ref<Eigen::VectorXd> output) const;
 
   // One 1/fs step: raw sensor vector and guidance (n_axes, the reference of each axis) →
   // physical output (noise-free). The actuation block makes the output depend on earlier inputs
@@ -37,6 +39,7 @@ class Loop {
  private:
   LoopId id_;
   Eigen::MatrixXd input_matrix_, output_matrix_, noise_matrix_;
+  SparseRows noise_rows_;
   StateSpace combined_;
   Eigen::VectorXd in_, zero_guidance_;
 };

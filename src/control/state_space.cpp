@@ -12,6 +12,25 @@ std::string shape(const Eigen::MatrixXd& M) {
 }
 }  // namespace
 
+SparseRows::SparseRows(const Eigen::MatrixXd& m) : cols_(m.cols()) {
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    for (Eigen::Index j = 0; j < m.cols(); ++j)
+      if (m(i, j) != 0.0) {
+        col_.push_back(static_cast<std::size_t>(j));
+        value_.push_back(m(i, j));
+      }
+    start_.push_back(col_.size());
+  }
+}
+
+void SparseRows::assign(const double* u, double* y) const {
+  for (std::size_t i = 0; i + 1 < start_.size(); ++i) y[i] = 0.0 + row(i, u);
+}
+
+void SparseRows::add(const double* u, double* y) const {
+  for (std::size_t i = 0; i + 1 < start_.size(); ++i) y[i] += row(i, u);
+}
+
 StateSpace::StateSpace(Eigen::MatrixXd A, Eigen::MatrixXd B, Eigen::MatrixXd C, Eigen::MatrixXd D)
     : A_(std::move(A)), B_(std::move(B)), C_(std::move(C)), D_(std::move(D)) {
   const Eigen::Index n = A_.rows();
@@ -19,8 +38,9 @@ StateSpace::StateSpace(Eigen::MatrixXd A, Eigen::MatrixXd B, Eigen::MatrixXd C, 
     throw std::invalid_argument("StateSpace: inconsistent shapes A " + shape(A_) + ", B " + shape(B_) +
                                 ", C " + shape(C_) + ", D " + shape(D_));
   x_ = Eigen::VectorXd::Zero(n);
-  S_.resize(n + D_.rows(), n + D_.cols());
-  S_ << A_, B_, C_, D_;
+  Eigen::MatrixXd s(n + D_.rows(), n + D_.cols());
+  s << A_, B_, C_, D_;
+  S_ = SparseRows(s);
   xu_ = Eigen::VectorXd::Zero(n + D_.cols());
   r_ = Eigen::VectorXd::Zero(n + D_.rows());
 }
@@ -55,7 +75,7 @@ void StateSpace::step(const Eigen::Ref<const Eigen::VectorXd>& u, Eigen::Ref<Eig
   const Eigen::Index n = n_states();
   xu_.head(n) = x_;
   xu_.tail(u.size()) = u;
-  r_.noalias() = S_ * xu_;
+  S_.assign(xu_.data(), r_.data());
   x_ = r_.head(n);
   y = r_.tail(y.size());
 }

@@ -4,8 +4,35 @@
 // MIMO with dynamic sizes; a block with zero states is a pure gain D.
 #include <Eigen/Core>
 #include <complex>
+#include <vector>
 
 namespace ttlsim::control {
+
+// y = M·u (or y += M·u) over the nonzero entries of M only, with the rounding of Eigen's dense
+// column-major matrix-vector kernel: row i is accumulated as ((0 + M_i0 u_0) + M_i1 u_1) + … in
+// column order and then stored as 0 + sum (assign) or y_i + sum (add). A zero entry adds ±0 (finite u) to
+// the partial sum, which leaves every nonzero sum unchanged, so the result has the same bits as
+// the dense product (the loops of params/lisa.toml have 204 nonzero entries of 990, in the
+// attitude loop 66 of 285).
+class SparseRows {
+ public:
+  SparseRows() = default;
+  explicit SparseRows(const Eigen::MatrixXd& m);
+  Eigen::Index rows() const { return static_cast<Eigen::Index>(start_.size()) - 1; }
+  Eigen::Index cols() const { return cols_; }
+  void assign(const double* u, double* y) const;
+  void add(const double* u, double* y) const;
+
+ private:
+  double row(std::size_t i, const double* u) const {
+    double c = 0.0;
+    for (std::size_t k = start_[i]; k < start_[i + 1]; ++k) c += value_[k] * u[col_[k]];
+    return c;
+  }
+  Eigen::Index cols_ = 0;
+  std::vector<std::size_t> start_{0}, col_;
+  std::vector<double> value_;
+};
 
 class StateSpace {
  public:
@@ -42,7 +69,7 @@ class StateSpace {
 
  private:
   Eigen::MatrixXd A_, B_, C_, D_;
-  Eigen::MatrixXd S_;           // [[A, B], [C, D]]: one product per step
+  SparseRows S_;                // [[A, B], [C, D]]: one product per step
   Eigen::VectorXd x_, xu_, r_;  // state, stacked (x, u), stacked (x_next, y)
 };
 

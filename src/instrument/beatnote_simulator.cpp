@@ -48,6 +48,11 @@ BeatnoteSimulator::BeatnoteSimulator(const orbits::Orbits& orbits, TimeGrid grid
   out_.adc_delay = adc_.front().delay_seconds(fs);
   out_.grid = TimeGrid{grid_.t0, grid_.dt * cfg_.decimation, 0};
   out_.delays.fs = fs / cfg_.decimation;
+  const std::size_t n_out = (grid_.size + static_cast<std::size_t>(cfg_.decimation) - 1) /
+                            static_cast<std::size_t>(cfg_.decimation);
+  for (auto* s : {&out_.beatnotes.isi, &out_.beatnotes.rfi, &out_.beatnotes.tmi, &out_.delays.tau,
+                  &out_.delays.tau_dot})
+    for (auto& v : *s) v.reserve(n_out);
 
   // Lasers before t0: the beams received during the first τ were emitted then (no slots yet).
   std::vector<std::vector<double>> pre(n_mosa, std::vector<double>(preroll_));
@@ -91,8 +96,10 @@ void BeatnoteSimulator::emit_block(std::size_t n, const SlotBlock& slots) {
   const auto h = static_cast<std::int64_t>((order - 1) / 2);
   const auto k0 = static_cast<std::int64_t>(position_);
 
-  // Noises of this block.
-  std::vector<std::vector<double>> buf(6 * n_mosa, std::vector<double>(n));
+  // Noises of this block (generate() writes every sample of every span).
+  std::vector<std::vector<double>>& buf = noise_;
+  buf.resize(6 * n_mosa);
+  for (auto& b : buf) b.resize(n);
   NoiseBlock nb;
   for (Mosa m : all_mosas) {
     const std::size_t i = index(m);
@@ -114,9 +121,11 @@ void BeatnoteSimulator::emit_block(std::size_t n, const SlotBlock& slots) {
 
   const orbits::LinkSeries ltt = orbits_.link_series(TimeGrid{grid_.time(position_), grid_.dt, n});
   const std::size_t m_w = static_cast<std::size_t>(order) + 1;
-  std::vector<double> mu(n), w(m_w * n), delayed(n);
-  std::vector<std::int64_t> start(n);
-  std::vector<double> isi_b(n), rfi_b(n), tmi_b(n);
+  for (auto* v : {&mu_, &delayed_, &isi_, &rfi_, &tmi_}) v->resize(n);
+  w_.resize(m_w * n);  // every weight is written by lagrange_weights_transposed
+  start_.resize(n);
+  std::vector<double>&mu = mu_, &w = w_, &delayed = delayed_, &isi_b = isi_, &rfi_b = rfi_, &tmi_b = tmi_;
+  std::vector<std::int64_t>& start = start_;
   for (Mosa ij : all_mosas) {
     const Mosa ji = distant(ij), ik = adjacent(ij);
     const auto& line = line_[ji];

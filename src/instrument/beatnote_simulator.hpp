@@ -87,6 +87,10 @@ class BeatnoteSimulator {
   // ADC of channel kind·6 + MOSA, kinds: ISI, RFI, TMI, τ, τ̇.
   std::vector<dsp::DecimatingFir> adc_;
   InstrumentOutput out_;
+  // Work buffers of emit_block, kept between blocks (no freshly zero-filled pages per block).
+  std::vector<std::vector<double>> noise_;  // 6 noises × 6 MOSAs
+  std::vector<double> mu_, w_, delayed_, isi_, rfi_, tmi_;
+  std::vector<std::int64_t> start_;
 };
 
 // A whole run without slots (noise-only instrument), in blocks.

@@ -97,19 +97,25 @@ DwsReadout dws_readout(const dynamics::PlantState& x, double breathing_angle, co
     const Vec3 m = dynamics::mosa_alpha(x, i);
     const DwsAngles d =
         dws_nonlinear(alpha_sc, m(1), m(2), dynamics::half_breathing_angle(i, breathing_angle));
+    r.truth[i] = d;
     r.mosa[i] = {d.eta + noise.mosa[i].eta, d.phi + noise.mosa[i].phi};
   }
   return r;
 }
 
 DwsAngles dws_rates(const dynamics::PlantState& x, std::size_t local, double breathing_angle) {
+  return dws_rates(x, local, breathing_angle, dynamics::T_BO(dynamics::sc_alpha(x)));
+}
+
+DwsAngles dws_rates(const dynamics::PlantState& x, std::size_t local, double breathing_angle,
+                    const Mat3& t_bo) {
   const double half = dynamics::half_breathing_angle(local, breathing_angle);
   const Vec3 alpha_sc = dynamics::sc_alpha(x), alpha_m = dynamics::mosa_alpha(x, local);
   const Vec3 w = dynamics::sc_omega(x), wm = dynamics::mosa_omega(x, local);
   const Mat3 t_bh = dynamics::T_HB(alpha_m, half).transpose();
   const Vec3 d = t_bh.col(0);  // T_BHi e_x
-  const Vec3 vdot = dynamics::rot_z(half) *
-                    (dynamics::T_BO(alpha_sc).transpose() * (w.cross(d) + t_bh * Vec3(0.0, wm(2), -wm(1))));
+  const Vec3 vdot =
+      dynamics::rot_z(half) * (t_bo.transpose() * (w.cross(d) + t_bh * Vec3(0.0, wm(2), -wm(1))));
   const Vec3 v = pointing_direction(alpha_sc, alpha_m(1), alpha_m(2), half);
   return {-vdot(2) / std::sqrt(1.0 - v(2) * v(2)),
           (v(0) * vdot(1) - v(1) * vdot(0)) / (v(0) * v(0) + v(1) * v(1))};

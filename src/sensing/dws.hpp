@@ -35,9 +35,11 @@ DwsAngles dws_nonlinear(const Vec3& alpha_sc, double eta_i, double phi_i, double
 // Eqs. (dws-approx-eta1…phi2): η_i + H cos φ_b^± − Θ sin φ_b^±, Φ + φ_i (no noise).
 DwsAngles dws_first_order(const Vec3& alpha_sc, double eta_i, double phi_i, double half_breathing);
 
-// The four DWS outputs of one spacecraft (MOSA local 0 and 1) with readout noise.
+// The four DWS outputs of one spacecraft (MOSA local 0 and 1) with readout noise, and the same
+// angles without it (the closed loop's noise-free outputs reuse them).
 struct DwsReadout {
   std::array<DwsAngles, 2> mosa;
+  std::array<DwsAngles, 2> truth;
 };
 
 // Readout noise samples of one spacecraft at one instant [rad].
@@ -55,6 +57,9 @@ DwsReadout dws_readout(const dynamics::PlantState& x, double breathing_angle, co
 // η̇ = −v̇_z/√(1 − v_z²), φ̇ = (v_x v̇_y − v_y v̇_x)/(v_x² + v_y²). The breathing rate φ̇_b is not
 // included (it enters only multiplied by the jitter angles, ≲ 1e-17 rad/s).
 DwsAngles dws_rates(const dynamics::PlantState& x, std::size_t local, double breathing_angle);
+// The same with T_BO(sc_alpha(x)) given (shared by both MOSAs of a step).
+DwsAngles dws_rates(const dynamics::PlantState& x, std::size_t local, double breathing_angle,
+                    const Mat3& t_bo);
 
 // What the DFACS receives (Methods: Control, Eqs. dws-control-sc-angles): the first-order
 // combinations of the measured DWS angles.
