@@ -99,7 +99,7 @@ def null_max_r(n, draws=2000):
     return np.median(out), np.quantile(out, 0.95)
 
 
-def report_correlation(d, sel, label, bound_all=0.45, bound_pairs=0.3):
+def report_correlation(d, sel, label, bound_all=0.45, bound_pairs=0.3, targets=True):
     r = error_correlation(d, sel)
     n = int(sel.sum())
     m, a, b = max_offdiag(r)
@@ -107,7 +107,8 @@ def report_correlation(d, sel, label, bound_all=0.45, bound_pairs=0.3):
     # of such noise is ≈ 3/√n.
     null = null_max_r(n)
     print(f"  {label}: correlation of ĉ − c over {n} seeds: max |r| = {m:.3f} ({a}–{b})"
-          f" [target ≤ {bound_all}: {check(m <= bound_all)}]; sampling σ(r) ≈ {1 / np.sqrt(n):.3f};"
+          + (f" [target ≤ {bound_all}: {check(m <= bound_all)}]" if targets else "")
+          + f"; sampling σ(r) ≈ {1 / np.sqrt(n):.3f};"
           f" max |r| of {n} draws of 24 independent errors: median {null[0]:.3f}, 95 % {null[1]:.3f}")
     a_ = np.abs(r.copy())
     np.fill_diagonal(a_, 0.0)
@@ -115,7 +116,8 @@ def report_correlation(d, sel, label, bound_all=0.45, bound_pairs=0.3):
     print("    largest: " + ", ".join(f"{NAMES[i]}–{NAMES[j]} {r[i, j]:+.3f}" for i, j in top))
     for p, q in PAIRS:
         v = r[NAMES.index(p), NAMES.index(q)]
-        print(f"    r({p}, {q}) = {v:+.3f} [target |r| ≤ {bound_pairs}: {check(abs(v) <= bound_pairs)}]")
+        print(f"    r({p}, {q}) = {v:+.3f}"
+              + (f" [target |r| ≤ {bound_pairs}: {check(abs(v) <= bound_pairs)}]" if targets else ""))
     return r
 
 
@@ -200,7 +202,8 @@ def variants(path, type1_path):
     sel1 = rows(d1, 0)
     m1, se1, n1 = mean_sem(d1["rms"][sel1])
     res = [("type1", m1, se1, n1)]
-    print(f"  {'type1':14s}: RMS = {m1 * 1e6:9.3f} ± {se1 * 1e6:.3f} µm/rad ({n1} seeds)")
+    print(f"  {'type1':14s}: RMS = {m1 * 1e6:9.3f} ± {se1 * 1e6:.3f} µm/rad ({n1} seeds); RMS_η "
+          f"{np.mean(d1['rms_eta'][sel1]) * 1e6:.3f}, RMS_φ {np.mean(d1['rms_phi'][sel1]) * 1e6:.3f} µm/rad")
     for s, kv in enumerate(scen):
         sel = rows(d, s)
         label = kv["maneuver.type"] + (" π/3" if kv["ttl.breathing_pi3"] == "true" else "") + (
@@ -210,9 +213,10 @@ def variants(path, type1_path):
         mr, ser, _ = mean_sem(d["rms_rel"][sel])
         res.append((label, m, se, n))
         print(f"  {label:14s}: RMS = {m * 1e6:9.3f} ± {se * 1e6:.3f} µm/rad, relative {100 * mr:.4f} ± "
-              f"{100 * ser:.4f} % ({n} seeds)")
+              f"{100 * ser:.4f} % ({n} seeds); RMS_η {np.mean(d['rms_eta'][sel]) * 1e6:.3f}, "
+              f"RMS_φ {np.mean(d['rms_phi'][sel]) * 1e6:.3f} µm/rad")
         if label.startswith("none"):
-            report_correlation(d, sel, "no maneuver")
+            report_correlation(d, sel, "no maneuver", targets=False)
     base = next(r for r in res if r[0] == "type1")
     for label, m, se, n in res:
         if label == "type1":
