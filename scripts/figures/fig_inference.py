@@ -114,9 +114,16 @@ MAN_VARIANTS = [
 def man_rand_coeff(results):
     fig, ax = plt.subplots(figsize=(9, 4.5))
     w = 0.2
-    for k, (label, keys) in enumerate(MAN_VARIANTS):
-        r, i = need(first(results, ttl__level=2.3e-3, dws_noise=DWS_NOMINAL, maneuver__amplitude=1.0,
-                          maneuver__phase_duration=600.0, **keys), f"tasks of the maneuver variant '{label}'")
+    hits = [(label, first(results, ttl__level=2.3e-3, dws_noise=DWS_NOMINAL, maneuver__amplitude=1.0,
+                          maneuver__phase_duration=600.0, **keys)) for label, keys in MAN_VARIANTS]
+    need(hits[0][1], f"tasks of the maneuver variant '{hits[0][0]}' (the reference)")
+    absent = [label for label, h in hits if h is None]
+    if len(absent) == len(hits) - 1:
+        raise Missing(f"tasks of the other maneuver variants ({', '.join(absent)})")
+    for k, (label, hit) in enumerate(hits):
+        if hit is None:
+            continue
+        r, i = hit
         vals = [r.scen(f"estimators/ls/{q}_mean")[i] * 1e3 for q in ("rms", "rms_eta", "rms_phi")]
         errs = [r.scen(f"estimators/ls/{q}_std")[i] * 1e3 for q in ("rms", "rms_eta", "rms_phi")]
         ax.bar(np.arange(3) + k * w, vals, w, yerr=np.nan_to_num(errs), capsize=3, label=f"{label} ({len(r.rows(i))} seeds)")
@@ -126,7 +133,7 @@ def man_rand_coeff(results):
     ax.set_yscale("log")
     ax.grid(True, axis="y", alpha=0.3)
     ax.legend(fontsize=8)
-    ax.set_title("App. F: maneuver variants")
+    ax.set_title("App. F: maneuver variants" + (f" (not run: {', '.join(absent)})" if absent else ""), fontsize=9)
     return fig
 
 
