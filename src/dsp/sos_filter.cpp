@@ -1,6 +1,7 @@
 #include "dsp/sos_filter.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <string>
 
 #include "core/error.hpp"
@@ -109,6 +110,89 @@ std::vector<double> sosfiltfilt(const Sos& sos, std::span<const double> x) {
   std::reverse(ext.begin(), ext.end());
   return std::vector<double>(ext.begin() + static_cast<std::ptrdiff_t>(pad),
                              ext.begin() + static_cast<std::ptrdiff_t>(pad + n));
+}
+
+namespace {
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"  // internal, never crosses an ABI boundary
+// Four series in one vector (GCC vector extension: two SSE2 registers on x86-64). Lane q only ever
+// combines values of series q, in the scalar order of run() above.
+constexpr std::size_t lanes = 4;
+using v4 = double __attribute__((vector_size(32)));
+
+// The recursion of run() on m interleaved samples (x[t·lanes + q]), forwards or backwards.
+void run_lanes(const Sos& sos, std::vector<v4>& z, double* x, std::size_t m, bool backwards) {
+  const std::size_t ns = sos.sections.size();
+  for (std::size_t i = 0; i < m; ++i) {
+    double* p = x + (backwards ? m - 1 - i : i) * lanes;
+    v4 cur;
+    std::memcpy(&cur, p, sizeof cur);
+    for (std::size_t s = 0; s < ns; ++s) {
+      const auto& c = sos.sections[s];
+      const v4 out = c[0] * cur + z[2 * s];
+      z[2 * s] = c[1] * cur - c[4] * out + z[2 * s + 1];
+      z[2 * s + 1] = c[2] * cur - c[5] * out;
+      cur = out;
+    }
+    std::memcpy(p, &cur, sizeof cur);
+  }
+}
+
+// The state of set_steady_state(x0) for every lane's x0.
+void steady_state(const std::vector<std::array<double, 2>>& zi, const double* x0, std::vector<v4>& z) {
+  v4 x;
+  std::memcpy(&x, x0, sizeof x);
+  for (std::size_t s = 0; s < zi.size(); ++s) {
+    z[2 * s] = zi[s][0] * x;
+    z[2 * s + 1] = zi[s][1] * x;
+  }
+}
+#pragma GCC diagnostic pop
+
+}  // namespace
+
+void sosfiltfilt(const Sos& sos, std::span<const std::span<const double>> x, std::size_t offset,
+                 std::span<const std::span<double>> out) {
+  validate(sos);
+  if (x.size() != out.size())
+    throw InputError("sosfiltfilt: " + std::to_string(x.size()) + " series but " +
+                     std::to_string(out.size()) + " outputs");
+  if (x.empty()) return;
+  const std::size_t pad = sosfiltfilt_padlen(sos);
+  const std::size_t n = x[0].size();
+  if (n <= pad) {
+    throw InputError("sosfiltfilt: signal has " + std::to_string(n) +
+                     " samples, needs more than padlen = " + std::to_string(pad));
+  }
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (x[i].size() != n || offset + out[i].size() > n)
+      throw InputError("sosfiltfilt: series " + std::to_string(i) + " has " + std::to_string(x[i].size()) +
+                       " samples and " + std::to_string(out[i].size()) + " outputs from " +
+                       std::to_string(offset) + ", series 0 has " + std::to_string(n));
+  const std::vector<std::array<double, 2>> zi = sosfilt_zi(sos);
+  const std::size_t m = n + 2 * pad;
+  std::vector<double> ext(m * lanes);
+  std::vector<v4> z(2 * sos.sections.size());
+  for (std::size_t i0 = 0; i0 < x.size(); i0 += lanes) {
+    // Odd extension of each lane (the last series repeated in unused lanes).
+    for (std::size_t q = 0; q < lanes; ++q) {
+      const std::span<const double> xs = x[std::min(i0 + q, x.size() - 1)];
+      double* e = ext.data() + q;
+      for (std::size_t i = 0; i < pad; ++i) e[i * lanes] = 2.0 * xs[0] - xs[pad - i];
+      for (std::size_t k = 0; k < n; ++k) e[(pad + k) * lanes] = xs[k];
+      for (std::size_t i = 0; i < pad; ++i) e[(pad + n + i) * lanes] = 2.0 * xs[n - 1] - xs[n - 2 - i];
+    }
+    steady_state(zi, ext.data(), z);
+    run_lanes(sos, z, ext.data(), m, false);
+    steady_state(zi, ext.data() + (m - 1) * lanes, z);
+    run_lanes(sos, z, ext.data(), m, true);
+    for (std::size_t q = 0; q < lanes && i0 + q < x.size(); ++q) {
+      const std::span<double> o = out[i0 + q];
+      const double* e = ext.data() + (pad + offset) * lanes + q;
+      for (std::size_t k = 0; k < o.size(); ++k) o[k] = e[k * lanes];
+    }
+  }
 }
 
 }  // namespace ttlsim::dsp

@@ -89,8 +89,12 @@ double equal_bias_rms(const BiasK& k, double level) {
 namespace {
 template <class Container>
 AcStats pooled_filtered(const Container& series, const Filter& f, const Segment& s, double tau, double fs) {
+  std::vector<std::span<const double>> in(series.begin(), series.end());
+  std::vector<std::vector<double>> y(in.size(), std::vector<double>(s.fit_size()));
+  const std::vector<std::span<double>> out(y.begin(), y.end());
+  f.apply(in, s, out);
   std::vector<AcStats> st;
-  for (const std::vector<double>& x : series) st.push_back(autocorrelation_stats(f.apply(x, s), tau, fs));
+  for (const std::vector<double>& v : y) st.push_back(autocorrelation_stats(v, tau, fs));
   return pooled(st);
 }
 }  // namespace

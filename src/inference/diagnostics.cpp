@@ -48,10 +48,14 @@ Eigen::MatrixXd dws_correlation(const PerMosa<std::vector<double>>& eta,
                                 const PerMosa<std::vector<double>>& phi, const Filter& f, const Segment& s) {
   const Eigen::Index n = Eigen::Index(s.fit_size());
   Eigen::MatrixXd x(n, 12);
+  std::vector<std::span<const double>> in;
+  std::vector<std::span<double>> out;
   for (std::size_t k = 0; k < n_mosa; ++k) {
-    f.apply(eta[k], s, {x.col(Eigen::Index(k)).data(), std::size_t(n)});
-    f.apply(phi[k], s, {x.col(Eigen::Index(6 + k)).data(), std::size_t(n)});
+    in.insert(in.end(), {eta[k], phi[k]});
+    out.insert(out.end(), {{x.col(Eigen::Index(k)).data(), std::size_t(n)},
+                           {x.col(Eigen::Index(6 + k)).data(), std::size_t(n)}});
   }
+  f.apply(in, s, out);
   x.rowwise() -= x.colwise().mean();
   const Eigen::MatrixXd cov = x.transpose() * x;
   const Eigen::VectorXd sd = cov.diagonal().cwiseSqrt();
@@ -63,7 +67,9 @@ Eigen::MatrixXd dws_correlation(const PerMosa<std::vector<double>>& eta,
 
 SubtractionResidual::SubtractionResidual(std::span<const tdi::Michelson> cols, const Filter& f,
                                          const Segment& s)
-    : a_lp_(stack_columns(cols, f, s)) {
+    : SubtractionResidual(stack_columns(cols, f, s)) {}
+
+SubtractionResidual::SubtractionResidual(Eigen::MatrixXd a_lp) : a_lp_(std::move(a_lp)) {
   if (a_lp_.cols() != Eigen::Index(n_coeff))
     throw InputError("subtraction residual: needs the 24 regressor columns");
   gram_ = gram_of(a_lp_);

@@ -51,6 +51,8 @@ class SubtractionResidual {
  public:
   // cols: the 24 TDI regressor columns (unfiltered); s: the fit segment; f: the low-pass.
   SubtractionResidual(std::span<const tdi::Michelson> cols, const Filter& f, const Segment& s);
+  // From the already low-passed, stacked columns A_lp (3N × 24).
+  explicit SubtractionResidual(Eigen::MatrixXd a_lp);
   Residual operator()(const Coefficients& c_hat, const Coefficients& c_true) const;
 
  private:

@@ -44,14 +44,35 @@ Segment plan_segment(const FilterSpec& spec, std::size_t n, double fs, double t_
   return s;
 }
 
+namespace {
+void check_segment(std::size_t n, const Segment& s, std::size_t out_size) {
+  if (s.filter_last > n || s.fit_first < s.filter_first || s.fit_last > s.filter_last ||
+      out_size != s.fit_size())
+    throw InputError("filter: segment outside the series of " + std::to_string(n) + " samples");
+}
+}  // namespace
+
 void Filter::apply(std::span<const double> x, const Segment& s, std::span<double> out) const {
-  if (s.filter_last > x.size() || s.fit_first < s.filter_first || s.fit_last > s.filter_last ||
-      out.size() != s.fit_size())
-    throw InputError("filter: segment outside the series of " + std::to_string(x.size()) + " samples");
+  check_segment(x.size(), s, out.size());
   const std::span<const double> seg = x.subspan(s.filter_first, s.filter_last - s.filter_first);
   const std::vector<double> y = zero_phase_ ? dsp::sosfiltfilt(sos_, seg) : dsp::sosfilt(sos_, seg);
   const std::size_t off = s.fit_first - s.filter_first;
   for (std::size_t k = 0; k < out.size(); ++k) out[k] = y[off + k];
+}
+
+void Filter::apply(std::span<const std::span<const double>> x, const Segment& s,
+                   std::span<const std::span<double>> out) const {
+  if (x.size() != out.size()) throw InputError("filter: as many outputs as series needed");
+  if (!zero_phase_) {
+    for (std::size_t i = 0; i < x.size(); ++i) apply(x[i], s, out[i]);
+    return;
+  }
+  std::vector<std::span<const double>> seg(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    check_segment(x[i].size(), s, out[i].size());
+    seg[i] = x[i].subspan(s.filter_first, s.filter_last - s.filter_first);
+  }
+  dsp::sosfiltfilt(sos_, seg, s.fit_first - s.filter_first, out);
 }
 
 std::vector<double> Filter::apply(std::span<const double> x, const Segment& s) const {
@@ -76,32 +97,51 @@ dsp::ValidRange common_valid(std::span<const tdi::Michelson> m) {
 }
 
 namespace {
-void stack_into(const tdi::Michelson& m, const Filter& f, const Segment& s, Basis b, double* out) {
+// Columns cols[j] filtered into out[j] (3N each: first channel first), all xyz series in one call.
+void stack_into(std::span<const tdi::Michelson> cols, const Filter& f, const Segment& s, Basis b,
+                std::span<double* const> out) {
   const std::size_t n = s.fit_size();
-  if (b == Basis::xyz) {
-    f.apply(m.x, s, {out, n});
-    f.apply(m.y, s, {out + n, n});
-    f.apply(m.z, s, {out + 2 * n, n});
-  } else {
-    const tdi::Orthogonal o = tdi::aet(m);
-    f.apply(o.a, s, {out, n});
-    f.apply(o.e, s, {out + n, n});
-    f.apply(o.t, s, {out + 2 * n, n});
+  std::vector<std::span<const double>> x;
+  std::vector<std::span<double>> y;
+  std::vector<tdi::Orthogonal> o;
+  if (b == Basis::aet) o.reserve(cols.size());
+  for (std::size_t j = 0; j < cols.size(); ++j) {
+    if (b == Basis::xyz) {
+      x.insert(x.end(), {cols[j].x, cols[j].y, cols[j].z});
+    } else {
+      o.push_back(tdi::aet(cols[j]));
+      x.insert(x.end(), {o.back().a, o.back().e, o.back().t});
+    }
+    for (std::size_t c = 0; c < 3; ++c) y.emplace_back(out[j] + c * n, n);
   }
+  f.apply(x, s, y);
 }
 }  // namespace
 
 Eigen::VectorXd stack(const tdi::Michelson& m, const Filter& f, const Segment& s, Basis b) {
   Eigen::VectorXd v(Eigen::Index(3 * s.fit_size()));
-  stack_into(m, f, s, b, v.data());
+  double* const out[] = {v.data()};
+  stack_into({&m, 1}, f, s, b, out);
   return v;
 }
 
 Eigen::MatrixXd stack_columns(std::span<const tdi::Michelson> cols, const Filter& f, const Segment& s,
                               Basis b) {
   Eigen::MatrixXd a(Eigen::Index(3 * s.fit_size()), Eigen::Index(cols.size()));
-  for (std::size_t j = 0; j < cols.size(); ++j) stack_into(cols[j], f, s, b, a.col(Eigen::Index(j)).data());
+  stack_columns_into(cols, f, s, b, a, 0);
   return a;
+}
+
+void stack_columns_into(std::span<const tdi::Michelson> cols, const Filter& f, const Segment& s, Basis b,
+                        Eigen::MatrixXd& a, Eigen::Index first_col) {
+  if (a.rows() != Eigen::Index(3 * s.fit_size()) || first_col < 0 ||
+      first_col + Eigen::Index(cols.size()) > a.cols())
+    throw InputError("stack: matrix of " + std::to_string(a.rows()) + " x " + std::to_string(a.cols()) +
+                     " cannot take " + std::to_string(cols.size()) + " columns of " +
+                     std::to_string(3 * s.fit_size()) + " rows from column " + std::to_string(first_col));
+  std::vector<double*> out(cols.size());
+  for (std::size_t j = 0; j < cols.size(); ++j) out[j] = a.col(first_col + Eigen::Index(j)).data();
+  stack_into(cols, f, s, b, out);
 }
 
 }  // namespace ttlsim::inference

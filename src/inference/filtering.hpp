@@ -52,6 +52,10 @@ class Filter {
   // (out.size() == s.fit_size()).
   void apply(std::span<const double> x, const Segment& s, std::span<double> out) const;
   std::vector<double> apply(std::span<const double> x, const Segment& s) const;
+  // The same for several series at once (out[i] for x[i]; same values as one call each, faster:
+  // dsp::sosfiltfilt runs four series side by side).
+  void apply(std::span<const std::span<const double>> x, const Segment& s,
+             std::span<const std::span<double>> out) const;
   const dsp::Sos& sos() const { return sos_; }
   bool zero_phase() const { return zero_phase_; }
 
@@ -76,5 +80,9 @@ Eigen::VectorXd stack(const tdi::Michelson& m, const Filter& f, const Segment& s
 // Columns stacked the same way: a 3N × cols.size() matrix.
 Eigen::MatrixXd stack_columns(std::span<const tdi::Michelson> cols, const Filter& f, const Segment& s,
                               Basis b = Basis::xyz);
+// The same into columns first_col … of an existing 3N-row matrix (so the TDI outputs can be freed
+// group by group while the matrix fills).
+void stack_columns_into(std::span<const tdi::Michelson> cols, const Filter& f, const Segment& s, Basis b,
+                        Eigen::MatrixXd& a, Eigen::Index first_col);
 
 }  // namespace ttlsim::inference
