@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "dsp/butterworth.hpp"
@@ -33,6 +34,23 @@ void BM_Sosfiltfilt_Bandpass5_Day4Hz(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(kDay4Hz));
 }
 BENCHMARK(BM_Sosfiltfilt_Bandpass5_Day4Hz)->Unit(benchmark::kMillisecond);
+
+// The multi-series call (four series in vector lanes, bit-identical per series): range(0) series
+// of one day, time per series is the figure to compare with the single-series call above.
+void BM_SosfiltfiltLanes_Bandpass5_Day4Hz(benchmark::State& state) {
+  const auto k = static_cast<std::size_t>(state.range(0));
+  const auto x = data(kDay4Hz);
+  std::vector<std::vector<double>> y(k, std::vector<double>(kDay4Hz));
+  const std::vector<std::span<const double>> in(k, x);
+  const std::vector<std::span<double>> out(y.begin(), y.end());
+  const auto sos = ttlsim::dsp::butterworth(5, ttlsim::dsp::BandType::bandpass, {15e-3, 70e-3}, 4.0);
+  for (auto _ : state) {
+    ttlsim::dsp::sosfiltfilt(sos, in, 0, out);
+    benchmark::DoNotOptimize(y.front().data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(k * kDay4Hz));
+}
+BENCHMARK(BM_SosfiltfiltLanes_Bandpass5_Day4Hz)->Arg(4)->Arg(12)->Unit(benchmark::kMillisecond);
 
 // Welch with the LISA defaults (Nuttall4, 70.5 % overlap); range(0) = N_avg.
 void BM_Welch_Nuttall4_Day4Hz(benchmark::State& state) {
