@@ -11,7 +11,6 @@
 #include <spdlog/spdlog.h>
 
 #include <cmath>
-#include <filesystem>
 #include <memory>
 #include <string>
 #include <tuple>
@@ -36,37 +35,13 @@ struct OrbitsArgs {
   std::string out = "orbits.h5";
 };
 
-// The ESA OEM file of spacecraft i in the folder the pipeline uses (pipeline::esa_orbits_dir).
-std::string oem_file(const std::filesystem::path& dir, int sc) {
-  const std::string suffix = "_lisa" + std::to_string(sc) + ".oem";
-  std::string found;
-  for (const auto& e : std::filesystem::directory_iterator(dir)) {
-    const std::string n = e.path().filename().string();
-    if (n.size() > suffix.size() && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0) {
-      if (!found.empty())
-        throw InputError("ttlsim orbits: two OEM files end in " + suffix + " in " + dir.string());
-      found = e.path().string();
-    }
-  }
-  if (found.empty()) throw InputError("ttlsim orbits: no OEM file *" + suffix + " in " + dir.string());
-  return found;
-}
-
 orbits::OrbitsConfig config_of(const std::string& kind, const std::string& orbits_dir) {
-  orbits::OrbitsConfig o;
-  if (kind == "keplerian") {
-    o.kind = "keplerian";
-  } else if (kind == "esa-trailing") {
-    pipeline::SimConfig sc;
-    sc.orbits = kind;
-    sc.orbits_dir = orbits_dir;
-    const std::filesystem::path dir = pipeline::esa_orbits_dir(sc);
-    o.kind = "oem";
-    for (int i = 1; i <= 3; ++i) o.oem_paths[static_cast<std::size_t>(i - 1)] = oem_file(dir, i);
-  } else {
+  if (kind != "esa-trailing" && kind != "keplerian")
     throw InputError("ttlsim orbits: --orbits " + kind + " is not one of esa-trailing, keplerian");
-  }
-  return o;
+  pipeline::SimConfig sc;
+  sc.orbits = kind;
+  sc.orbits_dir = orbits_dir;
+  return pipeline::orbits_config(sc);  // the files and folder a task of that scenario would use
 }
 
 void write_orbit(io::File& f, const std::string& kind, const OrbitsArgs& a) {

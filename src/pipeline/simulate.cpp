@@ -24,20 +24,6 @@ constexpr const char* esa_files[3] = {"trajectory_out_mida-20deg_cw_sg-2nmss_may
                                       "trajectory_out_mida-20deg_cw_sg-2nmss_may_launch_lisa2.oem",
                                       "trajectory_out_mida-20deg_cw_sg-2nmss_may_launch_lisa3.oem"};
 
-orbits::OrbitsConfig orbits_config(const SimConfig& cfg) {
-  orbits::OrbitsConfig o;
-  if (cfg.orbits == "keplerian") {
-    o.kind = "keplerian";
-  } else if (cfg.orbits == "static") {
-    o.kind = "static";
-  } else {
-    o.kind = "oem";
-    const std::filesystem::path dir = esa_orbits_dir(cfg);
-    for (int i = 0; i < 3; ++i) o.oem_paths[static_cast<std::size_t>(i)] = (dir / esa_files[i]).string();
-  }
-  return o;
-}
-
 // TTL path-length rates of the instrument's slots [m/s]: TTL_rx,ij = C^Rx_ij·α̇_ij of the
 // receiving MOSA, TTL_tx,ij = C^Tx_ij·α̇_ij of the transmitting one (Methods: TTL).
 struct BakedTtl {
@@ -65,6 +51,20 @@ struct BakedTtl {
 };
 
 }  // namespace
+
+orbits::OrbitsConfig orbits_config(const SimConfig& cfg) {
+  orbits::OrbitsConfig o;
+  if (cfg.orbits == "keplerian") {
+    o.kind = "keplerian";
+  } else if (cfg.orbits == "static") {
+    o.kind = "static";
+  } else {
+    o.kind = "oem";
+    const std::filesystem::path dir = esa_orbits_dir(cfg);
+    for (int i = 0; i < 3; ++i) o.oem_paths[static_cast<std::size_t>(i)] = (dir / esa_files[i]).string();
+  }
+  return o;
+}
 
 closedloop::ManeuverConfig maneuver_config(const ManeuverKeys& k) {
   closedloop::ManeuverConfig m;

@@ -18,6 +18,7 @@
 #include "inference/coefficients.hpp"
 #include "inference/filtering.hpp"
 #include "instrument/beatnote_simulator.hpp"
+#include "orbits/orbits_factory.hpp"
 #include "pipeline/lisa_config.hpp"
 #include "pipeline/task_spec.hpp"
 
@@ -46,5 +47,7 @@ inference::FitWindow maneuver_window(const SimulationData& d);
 // The orbits folder of orbits = "esa-trailing" (orbits_dir, $TTLSIM_ORBITS_DIR, or the shared data
 // beside the source tree); InputError naming the candidates when the three OEM files are missing.
 std::filesystem::path esa_orbits_dir(const SimConfig& cfg);
+// The orbits of cfg.orbits (keplerian, static, or the ESA trailing OEM files of esa_orbits_dir).
+orbits::OrbitsConfig orbits_config(const SimConfig& cfg);
 
 }  // namespace ttlsim::pipeline
