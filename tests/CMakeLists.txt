@@ -6,3 +6,10 @@ foreach(child IN LISTS children)
     add_subdirectory(${child})
   endif()
 endforeach()
+
+# ttlsim_unit_tests builds what `ctest -L unit` runs and nothing more (the sanitizer pass of
+# scripts/test.sh): the unit-labelled GoogleTest executables, plus the ttlsim and psd_cli_tool
+# executables that the unit-labelled command-line tests drive.
+get_property(unit_targets GLOBAL PROPERTY TTLSIM_UNIT_TEST_TARGETS)
+add_custom_target(ttlsim_unit_tests)
+add_dependencies(ttlsim_unit_tests ${unit_targets} ttlsim psd_cli_tool)
