@@ -62,7 +62,8 @@ std::vector<double> Spectrum::asd() const {
   return a;
 }
 
-Spectrum welch(std::span<const double> x, double fs, std::span<const double> win, std::size_t noverlap) {
+Spectrum welch(std::span<const double> x, double fs, std::span<const double> win, std::size_t noverlap,
+               Detrend detrend) {
   const std::size_t n = x.size();
   const std::size_t nperseg = win.size();
   if (!(fs > 0.0) || !std::isfinite(fs)) {
@@ -84,11 +85,18 @@ Spectrum welch(std::span<const double> x, double fs, std::span<const double> win
   std::unique_ptr<double, FftwFree> in(fftw_alloc_real(nperseg));
   std::unique_ptr<fftw_complex, FftwFree> out(fftw_alloc_complex(nf));
   std::vector<double> acc(nf, 0.0);
+  double sum_w = 0.0;
+  for (double w : win) sum_w += w;
   for (std::size_t s = 0; s < nseg; ++s) {
     const double* seg = x.data() + s * step;
     double mean = 0.0;
-    for (std::size_t i = 0; i < nperseg; ++i) mean += seg[i];
-    mean /= static_cast<double>(nperseg);
+    if (detrend == Detrend::constant) {
+      for (std::size_t i = 0; i < nperseg; ++i) mean += seg[i];
+      mean /= static_cast<double>(nperseg);
+    } else {
+      for (std::size_t i = 0; i < nperseg; ++i) mean += win[i] * seg[i];
+      mean /= sum_w;
+    }
     for (std::size_t i = 0; i < nperseg; ++i) in.get()[i] = (seg[i] - mean) * win[i];
     fftw_execute_dft_r2c(plan, in.get(), out.get());
     for (std::size_t k = 0; k < nf; ++k) {
@@ -131,7 +139,7 @@ Spectrum welch(std::span<const double> x, double fs, const WelchOptions& o) {
   }
   const auto noverlap = static_cast<std::size_t>(std::floor(overlap * static_cast<double>(nperseg) + 0.5));
   const std::vector<double> w = window(o.window, nperseg);
-  return welch(x, fs, w, std::min(noverlap, nperseg > 0 ? nperseg - 1 : 0));
+  return welch(x, fs, w, std::min(noverlap, nperseg > 0 ? nperseg - 1 : 0), o.detrend);
 }
 
 }  // namespace ttlsim::dsp

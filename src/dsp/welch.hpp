@@ -1,6 +1,7 @@
 #pragma once
 // Welch power spectral density (averaged modified periodograms), one-sided density scaling with
-// the semantics of scipy.signal.welch(detrend='constant', scaling='density', average='mean').
+// the semantics of scipy.signal.welch(detrend='constant', scaling='density', average='mean'), or
+// with each segment's window-weighted mean removed instead (Detrend::window_mean).
 #include <cstddef>
 #include <mutex>
 #include <span>
@@ -19,11 +20,22 @@ namespace ttlsim::dsp {
 //           samples is noverlap = floor(overlap * nperseg + 0.5).
 // Segments start at k * (nperseg - noverlap), k = 0..K-1, K = floor((N - noverlap) /
 // (nperseg - noverlap)); trailing samples that do not fill a segment are not used (as in scipy).
+// What is subtracted from each segment before windowing:
+//  constant:    the plain mean (scipy's detrend='constant'). The plain mean sees the whole band
+//               through the rectangular window's slowly decaying sidelobes, so strong content near
+//               Nyquist (TDI's uncancelled aliased laser noise above the ADC passband) leaks into
+//               it, and subtracting it puts a spurious line under the window's main lobe (bins
+//               0..3 for Nuttall4).
+//  window_mean: sum(w x) / sum(w), the mean seen through the window itself: the windowed DC bin
+//               is exactly zero and the estimate inherits the window's sidelobe suppression.
+enum class Detrend { constant, window_mean };
+
 struct WelchOptions {
   std::size_t nperseg = 0;
   std::size_t navg = 0;
   double overlap = -1;
   Window window = Window::nuttall4;
+  Detrend detrend = Detrend::constant;
 };
 
 struct Spectrum {
@@ -39,7 +51,8 @@ Spectrum welch(std::span<const double> x, double fs, const WelchOptions& options
 
 // Welch with an explicit window array (nperseg = window.size()) and overlap in samples; the
 // building block of welch(), and the scipy call welch(x, fs, window=array, noverlap=noverlap).
-Spectrum welch(std::span<const double> x, double fs, std::span<const double> window, std::size_t noverlap);
+Spectrum welch(std::span<const double> x, double fs, std::span<const double> window, std::size_t noverlap,
+               Detrend detrend = Detrend::constant);
 
 // The FFTW planner is not thread-safe: every ttlsim module that creates or destroys FFTW plans
 // holds this mutex while doing so (executing a plan needs no lock).

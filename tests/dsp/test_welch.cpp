@@ -202,6 +202,43 @@ TEST(Welch, WhiteNoiseHasUnitAsdAndParseval) {
               asd.size() - 2, integral / var);
 }
 
+// White noise of one-sided ASD 1 plus a tone 1e4 times stronger near Nyquist (0.45 fs, off the
+// bin grid), as TDI-X carries uncancelled aliased laser noise above the ADC passband. The plain
+// segment mean picks the tone up through the rectangular window's sidelobes (its amplitude
+// ~ A / (N sin(pi f0/fs)) ~ 2.5 here) and removing it puts a line under the Nuttall4 main lobe:
+// bins 0..2 sit 15-40 times (in ASD) above the noise. The window-weighted mean sees the tone
+// through the window's own sidelobes (< -90 dB): the DC bin vanishes and bins 1..3 stay at the
+// white level (lowered, as for plain white noise, by at most the main-lobe share of the removal).
+TEST(Welch, WindowMeanDetrendKeepsNearNyquistContentOutOfTheLowestBins) {
+  const double fs = 4.0;
+  const std::size_t n = 200000, nperseg = 4096;
+  const double f0 = (0.45 * static_cast<double>(nperseg) + 0.3) * fs / static_cast<double>(nperseg);
+  std::vector<double> x(n);
+  TestGauss g(11);
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] =
+        std::sqrt(fs / 2.0) * g() + 1e4 * std::sin(2.0 * std::numbers::pi * f0 * static_cast<double>(i) / fs);
+  }
+  WelchOptions o;
+  o.nperseg = nperseg;
+  const auto plain = welch(x, fs, o).asd();
+  o.detrend = Detrend::window_mean;
+  const auto weighted = welch(x, fs, o).asd();
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_GE(plain[k], 10.0) << "bin " << k;
+  EXPECT_LE(weighted[0], 1e-6);
+  for (std::size_t k = 1; k < 4; ++k) {
+    EXPECT_GE(weighted[k], 0.3) << "bin " << k;
+    EXPECT_LE(weighted[k], 1.3) << "bin " << k;
+  }
+  // Away from the main lobe and from the tone both detrends give the white level.
+  for (std::size_t k = 8; k < 800; ++k) {
+    EXPECT_NEAR(weighted[k], 1.0, 0.25) << "bin " << k;
+    EXPECT_NEAR(plain[k], weighted[k], 1e-6 * plain[k] + 1e-3) << "bin " << k;
+  }
+  std::printf("tone at %.4f Hz: bins 0..3 plain %.3g %.3g %.3g %.3g, window-mean %.3g %.3g %.3g %.3g\n", f0,
+              plain[0], plain[1], plain[2], plain[3], weighted[0], weighted[1], weighted[2], weighted[3]);
+}
+
 // Plans for new lengths created concurrently from two threads (the planner is serialised by the
 // mutex) give the same bits as later serial calls.
 TEST(Welch, BitStableAndThreadSafe) {
