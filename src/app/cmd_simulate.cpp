@@ -71,6 +71,7 @@ void run(const SimulateArgs& a) {
   f.set_attr("timeseries", "adc_delay", p.adc_delay);
   dsp::WelchOptions w;
   w.navg = static_cast<std::size_t>(sc.spectra_navg);
+  w.detrend = dsp::Detrend::window_mean;  // as the task's stored spectra (pipeline/bulk.cpp)
   for (const closedloop::Series& s : p.series) {
     const dsp::Spectrum sp = dsp::welch(s.data, p.grid.fs(), w);
     const std::string g = "spectra/" + s.name;

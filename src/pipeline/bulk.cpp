@@ -12,6 +12,7 @@ namespace {
 Spectrum asd_of(std::string name, std::string units, std::span<const double> x, double fs, int navg) {
   dsp::WelchOptions w;
   w.navg = static_cast<std::size_t>(navg);
+  w.detrend = dsp::Detrend::window_mean;  // keeps TDI's aliased laser noise near Nyquist out of bins 0..3
   const dsp::Spectrum sp = dsp::welch(x, fs, w);
   return Spectrum{std::move(name), std::move(units) + "/sqrt(Hz)", sp.f, sp.asd(), "nuttall4", w.navg};
 }

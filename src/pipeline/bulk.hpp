@@ -11,7 +11,8 @@ namespace ttlsim::pipeline {
 // TTL and, when the task has an estimator, tdi_subtracted/{X,Y,Z} (TTL removed with the first
 // estimator's Ĉ through the 24 DWS regressor columns) and tdi_subtracted_true/{X,Y,Z} (the same
 // with the true C): Results, Fig. ttl-full-man-subtract.
-// Spectra (Nuttall4, N_avg = spectra.navg, over the TDI valid range): tdi/{X,Y,Z},
+// Spectra (Nuttall4, window-weighted mean removed per segment, N_avg = spectra.navg, over the TDI
+// valid range): tdi/{X,Y,Z},
 // tdi_no_ttl/{X,Y,Z}, tdi_subtracted/{X,Y,Z}, tdi_subtracted_true/{X,Y,Z} (Fig. ttl-sub-simple: the
 // true C through the DWS regressors adds their readout noise above ~200 mHz) and every closed-loop
 // channel.
