@@ -12,6 +12,10 @@ C_LIGHT = 299792458.0
 L_ARM = 2.5e9  # m
 DWS_NOMINAL = 0.2e-9  # rad/√Hz (App. A)
 TTL_BAND = (8e-3, 200e-3)  # Hz: where TTL shows in TDI-X (Results)
+# Hz: passband edge of the ADC anti-aliasing filter (Kaiser 240 dB, pass 1.1 Hz, stop 2.9 Hz at 16 Hz,
+# instrument/beatnote_simulator.cpp). Laser noise between 2 and 2.9 Hz aliases into 1.1-2 Hz at 4 Hz,
+# where TDI cannot cancel it (the delays act on the aliased frequency): TDI-X is not valid there.
+ADC_PASSBAND = 1.1
 
 
 class Missing(Exception):

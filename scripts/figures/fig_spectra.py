@@ -2,7 +2,7 @@
 import numpy as np
 from scipy import signal
 
-from common import (DWS_NOMINAL, NU0, TTL_BAND, Figure, Missing, colored_sc_jitter_reference, dws_label,
+from common import (ADC_PASSBAND, DWS_NOMINAL, NU0, TTL_BAND, Figure, Missing, colored_sc_jitter_reference, dws_label,
                     first, need, plt, positive, requirement_x2)
 
 CAMPAIGN_JITTERS = "campaigns/paper/jitters.toml"
@@ -76,6 +76,12 @@ TDI_CURVES = [  # label, keys, spectrum
 ]
 
 
+def _mark_adc_band(ax, f):
+    """Hatch the band above the ADC passband, where aliased laser noise is not cancelled by TDI."""
+    ax.axvspan(ADC_PASSBAND, f[-1], facecolor="none", edgecolor="0.6", hatch="//", lw=0, zorder=0,
+               label="above the 1.1 Hz ADC passband: aliased laser noise, not cancelled by TDI")
+
+
 def tdi_output(results):
     fig, ax = plt.subplots(figsize=(8, 5.5))
     missing = []
@@ -91,6 +97,7 @@ def tdi_output(results):
         raise Missing("stored TDI-X spectra for: " + ", ".join(missing))
     ax.loglog(f, requirement_x2(f), "k", lw=1.5, label="noise requirement (Eqs. req-tm-*)")
     ax.axvspan(*TTL_BAND, color="0.9", zorder=0, label="8–200 mHz (TTL band, paper)")
+    _mark_adc_band(ax, f)
     ax.set_xlabel("frequency [Hz]")
     ax.set_ylabel("TDI-X ASD [1/√Hz] (fractional frequency)")
     ax.grid(True, which="both", alpha=0.3)
@@ -117,6 +124,7 @@ def ttl_sub_simple(results):
             f, asd = _spec(r, i, name)
             a.loglog(f, asd / NU0, label=label, lw=1, ls="--" if "true C" in label else "-")
         a.loglog(f, requirement_x2(f), "k", lw=1.2, label="noise requirement")
+        _mark_adc_band(a, f)
         a.set_ylabel("TDI-X ASD [1/√Hz]")
         a.set_title(dws_label(n), fontsize=9)
         a.grid(True, which="both", alpha=0.3)
