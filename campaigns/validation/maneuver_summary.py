@@ -5,7 +5,8 @@ Reads a results file (results-schema/ v1) with h5py and prints each quantity bes
 
   maneuver_summary.py type1     RESULTS.h5   relative RMS; correlation of ĉ − c over the seeds
   maneuver_summary.py duration  RESULTS.h5   RMS against phase duration T (log-log slope)
-  maneuver_summary.py amplitude RESULTS.h5   RMS against amplitude, with and without TM coupling
+  maneuver_summary.py amplitude RESULTS.h5 [MORE.h5 …]   RMS against amplitude, with and without TM
+                                             coupling (the files' amplitude rows merged)
   maneuver_summary.py variants  RESULTS.h5 TYPE1.h5   type 2, π/3 against type 1; no maneuver
 
 Errors of means are the standard error over the seeds (std/√n); a slope's error is that of the
@@ -160,13 +161,21 @@ def duration(path):
           f" [target −0.5 ± 0.15: {check(abs(s + 0.5) <= 0.15)}]")
 
 
-def amplitude(path):
-    f, scen, d = load(path)
-    for coupling in ("true", "false"):
-        a = by_key(scen, d, "maneuver.amplitude", {"dynamics.tm_coupling": coupling})
+def amplitude(*paths):
+    loaded = [load(p) for p in paths]
+    groups = sorted({(kv["dynamics.tm_coupling"], kv["maneuver.ramp"]) for _, scen, _ in loaded for kv in scen},
+                    key=lambda g: (g[0] != "true", num(g[1]) != 30.0, num(g[1])))
+    for coupling, ramp in groups:
+        a = {}
+        for f, scen, d in loaded:
+            a.update(by_key(scen, d, "maneuver.amplitude", {"dynamics.tm_coupling": coupling, "maneuver.ramp": ramp}))
         if not a:
             continue
-        print(f"{path}: type 1 against amplitude, dynamics.tm_coupling = {coupling}")
+        a = dict(sorted(a.items()))
+        print(f"{' + '.join(paths)}: type 1 against amplitude, dynamics.tm_coupling = {coupling},"
+              f" ramp {num(ramp):g} s")
+        # one-seed (noise-free) rows have no scatter: weight them by 1 % of the value
+        err = {A: a[A][1] if np.isfinite(a[A][1]) else 0.01 * a[A][0] for A in a}
         ref = a.get(1.0, (np.nan,))[0]
         for A, (m, se, n) in a.items():
             print(f"  A = {A:5.2f}×: RMS = {m * 1e6:9.3f} ± {se * 1e6:7.3f} µm/rad ({n} seeds);"
@@ -178,7 +187,7 @@ def amplitude(path):
                   f" [target −1 ± 0.2: {check(abs(s + 1) <= 0.2)}]")
         hi = [A for A in a if A >= 1]
         if len(hi) >= 3:
-            s, ss = slope(hi, [a[A][0] for A in hi], [a[A][1] for A in hi])
+            s, ss = slope(hi, [a[A][0] for A in hi], [err[A] for A in hi])
             print(f"  log-log slope over {hi[0]:g}–{hi[-1]:g}×: {s:+.3f} ± {ss:.3f} (a rise would be > 0)")
         amps = np.array(list(a))
         rms = np.array([a[A][0] for A in amps])
@@ -193,6 +202,10 @@ def amplitude(path):
             best = min(a, key=lambda A: a[A][0])
             print(f"  minimum RMS at A = {best:g}× ({a[best][0] * 1e6:.3f} µm/rad); above 1×: "
                   + ", ".join(f"{A:g}× → {a[A][0] / ref:.3f}·RMS(1×)" for A in hi))
+            up = [A for A in a if A >= best]
+            if len(up) >= 2:
+                s, ss = slope(up, [a[A][0] for A in up], [err[A] for A in up])
+                print(f"  log-log slope above the minimum ({up[0]:g}–{up[-1]:g}×): {s:+.3f} ± {ss:.3f}")
 
 
 def variants(path, type1_path):
@@ -227,7 +240,8 @@ def variants(path, type1_path):
 
 
 if __name__ == "__main__":
-    modes = {"type1": (type1, 1), "duration": (duration, 1), "amplitude": (amplitude, 1), "variants": (variants, 2)}
-    if len(sys.argv) < 3 or sys.argv[1] not in modes or len(sys.argv) != 2 + modes[sys.argv[1]][1]:
+    modes = {"type1": (type1, 1), "duration": (duration, 1), "amplitude": (amplitude, -1), "variants": (variants, 2)}
+    n_files = modes.get(sys.argv[1], (None, 0))[1] if len(sys.argv) > 1 else 0
+    if len(sys.argv) < 3 or sys.argv[1] not in modes or (n_files > 0 and len(sys.argv) != 2 + n_files):
         sys.exit(__doc__)
     modes[sys.argv[1]][0](*sys.argv[2:])
