@@ -151,10 +151,13 @@ def cross_spectra(task):
     return f, S
 
 
-def weighted(A, nsamp, f, S, diagonal=False):
-    """AᵀΣA = Σ_f Â(f)ᴴ S(f) Â(f) Δf for A stacked as X, Y, Z blocks of nsamp samples (one-sided S)."""
+def weighted(A, nsamp, f, S, diagonal=False, inverse=False):
+    """AᵀΣA = Re ∫₀^∞ Â(f) S(f) Â(f)ᴴ df for A stacked as X, Y, Z blocks of nsamp samples, Â the
+    (dimensionless) DFT of a block and S one-sided; with inverse, AᵀΣ⁻¹A = (4/fs²) Re ∫ Â S⁻¹ Âᴴ df
+    over the pass band (20–65 mHz, where the filtered residual's S is invertible and the columns have
+    their power)."""
     nfft = 1 << int(np.ceil(np.log2(4 * nsamp)))
-    blocks = [np.fft.rfft(A[i * nsamp:(i + 1) * nsamp], nfft, axis=0) / FS for i in range(3)]
+    blocks = [np.fft.rfft(A[i * nsamp:(i + 1) * nsamp], nfft, axis=0) for i in range(3)]
     fk = np.fft.rfftfreq(nfft, 1 / FS)
     Sk = np.empty((len(fk), 3, 3), complex)
     for i in range(3):
@@ -162,8 +165,10 @@ def weighted(A, nsamp, f, S, diagonal=False):
             Sk[:, i, j] = np.interp(fk, f, S[:, i, j].real) + 1j * np.interp(fk, f, S[:, i, j].imag)
             if diagonal and i != j:
                 Sk[:, i, j] = 0
-    band = (fk > 5e-3) & (fk < 0.15)  # the band-passed columns vanish outside
+    band = (fk > 0.02) & (fk < 0.065) if inverse else (fk > 5e-3) & (fk < 0.15)  # columns vanish outside
     fk, Sk, blocks = fk[band], Sk[band], [b[band] for b in blocks]
+    if inverse:
+        Sk = 4.0 / FS**2 * np.linalg.inv(Sk)
     df = 1.0 / (nfft / FS)
     M = np.zeros((A.shape[1], A.shape[1]), complex)
     for i in range(3):
@@ -207,7 +212,12 @@ def predictions(task, A, f, S, measured, tag):
     Gi = np.linalg.inv(G)
     white = report(f"{tag} white (AᵀA)⁻¹", normalise(Gi), measured)
     diag = report(f"{tag} diagonal S", normalise(Gi @ weighted(A, nsamp, f, S, True) @ Gi), measured)
-    full = report(f"{tag} full S (cross-spectra)", normalise(Gi @ weighted(A, nsamp, f, S) @ Gi), measured)
+    cov = Gi @ weighted(A, nsamp, f, S) @ Gi
+    full = report(f"{tag} full S (cross-spectra)", normalise(cov), measured)
+    gls = np.linalg.inv(weighted(A, nsamp, f, S, inverse=True))
+    report(f"{tag} noise-weighted LS (AᵀΣ⁻¹A)⁻¹", normalise(gls), measured)
+    print(f"{tag} predicted RMS of ĉ − c: LS {np.sqrt(np.mean(np.diag(cov))) * 1e6:.3f} µm/rad,"
+          f" noise-weighted LS {np.sqrt(np.mean(np.diag(gls))) * 1e6:.3f} µm/rad")
     return white, diag, full
 
 
