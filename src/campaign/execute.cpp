@@ -88,8 +88,10 @@ std::vector<TaskRecord> execute_unit(const Plan& plan, const WorkUnit& unit,
           write_bulk_file(options.results_path, r.task_key, result, spec.want_spectra, spec.want_timeseries);
           r.bulk_file = bulk_file_name(options.results_path, r.task_key);
         }
-        result.spectra.clear();
-        result.timeseries.clear();
+        if (!options.keep_bulk) {
+          result.spectra.clear();
+          result.timeseries.clear();
+        }
         r.result = std::move(result);
         r.status = TaskStatus::done;
         r.error.clear();

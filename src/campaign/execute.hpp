@@ -19,6 +19,8 @@ struct ExecuteOptions {
   int worker = 0;          // rank recorded in each record
   // Where bulk arrays go (campaign/bulk_store.hpp); empty: requested arrays are computed and dropped.
   std::string results_path;
+  // Keep the requested arrays in TaskRecord::result too (campaign replay compares them).
+  bool keep_bulk = false;
 };
 
 std::vector<TaskRecord> execute_unit(const Plan& plan, const WorkUnit& unit,

@@ -228,7 +228,8 @@ bool replay_task(const std::string& results_path, std::size_t task_id, std::ostr
     throw InputError(results_path + ": task " + std::to_string(task_id) + " has not been computed yet");
 
   const auto& task = plan.tasks[task_id];
-  const ExecuteOptions eo{spec.retries, spec.time_budget, 0, 0, ""};
+  ExecuteOptions eo{spec.retries, spec.time_budget, 0, 0, ""};
+  eo.keep_bulk = true;
   const TaskRecord r = execute_unit(plan, plan.units[task.unit], {task_id}, spec.task_pipeline(), eo).front();
 
   std::size_t compared = 0;
@@ -263,6 +264,33 @@ bool replay_task(const std::string& results_path, std::size_t task_id, std::ostr
       const char* names[] = {"rms", "rms_eta", "rms_phi", "rms_rel", "lambda", "condition_number"};
       for (int k = 0; k < 6; ++k) check(g + names[k], &scalars[k], 1);
     }
+    // Bulk arrays (storage.spectra_seeds / timeseries_seeds), through the task's external links.
+    auto check_bulk = [&](const std::string& path, const std::vector<double>& values) {
+      if (!f.exists(path)) {
+        diffs.push_back(path + ": computed by the replay but not stored");
+        return;
+      }
+      const std::vector<double> stored = f.read_vector(path);
+      if (stored.size() != values.size()) {
+        diffs.push_back(path + ": stored " + std::to_string(stored.size()) + " values, replay " +
+                        std::to_string(values.size()));
+        return;
+      }
+      for (std::size_t j = 0; j < stored.size(); ++j) {
+        ++compared;
+        if (!same_bits(stored[j], values[j])) {
+          diffs.push_back(path + "[" + std::to_string(j) + "]: stored " + num(stored[j]) + ", replay " +
+                          num(values[j]));
+          return;
+        }
+      }
+    };
+    const std::string id = std::to_string(task_id);
+    for (const auto& sp : t.spectra) {
+      check_bulk("spectra/" + id + "/" + sp.name + "/f", sp.f);
+      check_bulk("spectra/" + id + "/" + sp.name + "/asd", sp.asd);
+    }
+    for (const auto& ts : t.timeseries) check_bulk("timeseries/" + id + "/" + ts.name, ts.data);
   } else if (r.status == TaskStatus::failed && diffs.empty()) {
     const auto errors = read_strings(f, "tasks/error");
     if (errors.at(task_id) != r.error)

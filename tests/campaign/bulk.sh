@@ -67,8 +67,28 @@ check serial.h5
 check two.h5
 "$TTLSIM" validate two.h5   # from the results file's folder; check() read it from another one
 
+# replay compares the bulk arrays too, through the links: a task with a spectrum and time series
+# reproduces 302 more values (f and ASD 2 × 51, s0 and y 2 × 100) than a task without, and a stored
+# ASD value changed in the last bit is named.
+read -r TB TN < <($PY -c "import h5py; f=h5py.File('two.h5','r'); s=f['tasks/seed_index'][()]; print(min(int(k) for k in f['timeseries']), int((s >= 2).nonzero()[0][0]))")
+replayed() { "$TTLSIM" campaign replay two.h5 "$1" | tee replay.txt >&2; sed -n 's/.*reproduces: \([0-9]*\) stored.*/\1/p' replay.txt; }
+NB=$(replayed "$TB"); NN=$(replayed "$TN")
+[ -n "$NB" ] && [ -n "$NN" ] && [ $((NB - NN)) -eq 302 ] || fail "replay compared $NB values with bulk arrays, $NN without"
+$PY - two.h5 "$TB" <<'PY'
+import sys, h5py, numpy as np
+f = h5py.File(sys.argv[1], "r")
+name = f["tasks/bulk_file"][int(sys.argv[2])]
+name = name.decode() if isinstance(name, bytes) else name
+f.close()
+with h5py.File(name, "r+") as b:
+    d = b["spectra/synthetic/s0/asd"]
+    d[3] = np.nextafter(d[3], np.inf)
+PY
+set +e; "$TTLSIM" campaign replay two.h5 "$TB" > out.txt 2> err.txt; rc=$?; set -e
+[ "$rc" -eq 1 ] && grep -qF "spectra/$TB/synthetic/s0/asd[3]" out.txt || { cat out.txt err.txt; fail "replay missed a changed bulk value (exit $rc)"; }
+
 # kill -9 mid-campaign, then --resume: the arrays equal an uninterrupted run's, each stored once.
-write_spec slow.toml 3 0.3 "$STORAGE"
+write_spec slow.toml 3 1.0 "$STORAGE"  # 18 × 1 s on 2 workers: room for the status polls under load
 mpi 3 campaign run slow.toml --out ref.h5 2> ref.log
 setsid mpirun --oversubscribe --bind-to none -np 3 "$TTLSIM" campaign run slow.toml --out r.h5 2> run1.log &
 JOB=$!
