@@ -141,10 +141,13 @@ def dur_amp(results):
     for a, key, fixed, ref, law, xl in (
             (ax[0], "maneuver.phase_duration", dict(maneuver__amplitude=1.0), 600.0, -0.5, "duration of one phase T_man [s]"),
             (ax[1], "maneuver.amplitude", dict(maneuver__phase_duration=600.0), 1.0, -1.0, "normalised maneuver amplitude A_man")):
-        per_file = {}
+        # One point per value, from whichever file has the most seeds there (a sweep continued in a
+        # second campaign, e.g. maneuver-amplitude-high to 100x, joins the first).
+        pts = {}
         for r, i in find(results, **base, **fixed):
-            per_file.setdefault(r.path, {}).setdefault(float(r.scenarios[i][key]), (r, i))
-        pts = max(per_file.values(), key=len) if per_file else {}
+            x = float(r.scenarios[i][key])
+            if x not in pts or len(r.rows(i)) > len(pts[x][0].rows(pts[x][1])):
+                pts[x] = (r, i)
         if len(pts) < 2 or ref not in pts:
             raise Missing(f"a {key} sweep (≥ 2 points including {ref:g}) of the type-1 maneuver")
         x = np.array(sorted(pts))

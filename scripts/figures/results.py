@@ -174,7 +174,7 @@ def _match(value, want):
 
 # Study switches and their default: a scenario that sets one away from its default is only found when
 # the caller asks for that value (files of builds before the key existed lack it: the default).
-STUDY_DEFAULTS = {"dynamics.tm_coupling": True}
+STUDY_DEFAULTS = {"dynamics.tm_coupling": True, "maneuver.ramp": 30.0}
 
 
 def find(results, need=None, **keys):
