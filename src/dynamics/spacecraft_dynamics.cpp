@@ -7,6 +7,8 @@ namespace ttlsim::dynamics {
 SpacecraftDynamics::SpacecraftDynamics(const PlantParameters& p, DynamicsOptions options)
     : p_(p),
       options_(options),
+      i_sc_(p.spacecraft.inertia),
+      i_mo_(p.mosa.inertia),
       inv_i_sc_(p.spacecraft.inertia.inverse()),
       inv_i_mo_(p.mosa.inertia.inverse()),
       r_h_{housing_position(0, p.mosa.housing_radius, p.mosa.housing_z),
@@ -43,8 +45,6 @@ StepInputs SpacecraftDynamics::step_inputs(double t0, const ActuationInput& act,
 
 PlantState SpacecraftDynamics::derivative(const StepInputs& in, double t, const PlantState& x) const {
   PlantState dx;
-  const Mat3& i_sc = p_.spacecraft.inertia;
-  const Mat3& i_mo = p_.mosa.inertia;
 
   // Sines and cosines of the attitude angles, expanded about the start of the step.
   const std::array<double, 9> ang = attitude_angles(x, in.half_breathing);
@@ -58,8 +58,8 @@ PlantState SpacecraftDynamics::derivative(const StepInputs& in, double t, const 
   const Vec3 omega_o = in.omega_O + (t - in.t0) * in.omega_dot_O;
   const Vec3 big_omega = t_bo * omega_o;
   const Vec3 big_omega_dot_in = t_bo * in.omega_dot_O;  // T_BO T_OJ ω̇_O/J^J
-  const Vec3 i_w = i_sc * w;
-  const Vec3 i_big_omega = i_sc * big_omega;
+  const Vec3 i_w = i_sc_ * w;
+  const Vec3 i_big_omega = i_sc_ * big_omega;
 
   // Reaction of the electrostatic forces on the spacecraft (the TM force in B, with opposite sign).
   std::array<Mat3, n_mosa_per_sc> t_hb;
@@ -71,11 +71,11 @@ PlantState SpacecraftDynamics::derivative(const StepInputs& in, double t, const 
     f_sc -= f_tm_b[i];
   }
 
-  const Vec3 lhs_terms = i_sc * big_omega.cross(w)  // I [Ω] × ω
-                         + w.cross(i_w)             // ω × [I ω]
-                         - i_big_omega.cross(w)     // − [I Ω] × ω
-                         + big_omega.cross(i_w);    // [Ω] × I ω
-  const Vec3 rhs_terms = in.act.thrust_torque - i_sc * big_omega_dot_in - big_omega.cross(i_big_omega);
+  const Vec3 lhs_terms = i_sc_ * big_omega.cross(w)  // I [Ω] × ω
+                         + w.cross(i_w)              // ω × [I ω]
+                         - i_big_omega.cross(w)      // − [I Ω] × ω
+                         + big_omega.cross(i_w);     // [Ω] × I ω
+  const Vec3 rhs_terms = in.act.thrust_torque - i_sc_ * big_omega_dot_in - big_omega.cross(i_big_omega);
   const Vec3 w_dot = inv_i_sc_ * (rhs_terms - lhs_terms);
   sc_alpha(dx) = cardan_rates(sc[0], sc[1], w);
   sc_omega(dx) = w_dot;
@@ -99,7 +99,7 @@ PlantState SpacecraftDynamics::derivative(const StepInputs& in, double t, const 
                         mo.hinge_damping_phi_common * (0.5 * (x(w0 + 2) + x(w1 + 2)));
   for (std::size_t i = 0; i < n_mosa_per_sc; ++i) {
     const Vec3 wm = mosa_omega(x, i);
-    const Vec3 i_wm = i_mo * wm;
+    const Vec3 i_wm = i_mo_ * wm;
     const Vec3 gyro = (wm + t_hb[i] * (w + big_omega)).cross(i_wm);
     const int a = layout::mosa_alpha(i);
     const Vec3 mount(-mo.hinge_stiffness_theta * x(a) - mo.hinge_damping_theta * wm(0),

@@ -53,6 +53,23 @@ struct DynamicsOptions {
   bool tm_coupling = true;
 };
 
+// M·v for a constant 3×3 matrix M (an inertia or its inverse). A diagonal M (the bodies of
+// params/lisa.toml, principal axes along the frame axes) is applied through its diagonal only: the
+// dense product's off-diagonal terms are exact zeros, and adding a zero leaves a nonzero sum
+// unchanged, so both branches give the same values (a zero result may differ only in its sign).
+class ConstantMatrix {
+ public:
+  explicit ConstantMatrix(const Mat3& m) : m_(m), diagonal_(m == Mat3(m.diagonal().asDiagonal())) {}
+  Vec3 operator*(const Vec3& v) const {
+    if (diagonal_) return m_.diagonal().cwiseProduct(v);
+    return m_ * v;
+  }
+
+ private:
+  Mat3 m_;
+  bool diagonal_;
+};
+
 class SpacecraftDynamics {
  public:
   explicit SpacecraftDynamics(const PlantParameters& p, DynamicsOptions options = {});
@@ -73,7 +90,7 @@ class SpacecraftDynamics {
  private:
   PlantParameters p_;
   DynamicsOptions options_;
-  Mat3 inv_i_sc_, inv_i_mo_;
+  ConstantMatrix i_sc_, i_mo_, inv_i_sc_, inv_i_mo_;
   std::array<Vec3, n_mosa_per_sc> r_h_;
 };
 
