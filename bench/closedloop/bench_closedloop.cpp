@@ -30,7 +30,24 @@ static void BM_SpacecraftLoopStep(benchmark::State& state) {
 }
 BENCHMARK(BM_SpacecraftLoopStep);
 
-// duration in seconds as the benchmark argument (86400: the one-day benchmark).
+// The 57 channels pipeline::make_views reads (the analysis inputs of a task without stored series).
+static std::vector<std::string> analysis_channels() {
+  std::vector<std::string> c;
+  for (Mosa m : all_mosas) {
+    const std::string id(name(m));
+    for (const char* p : {"dws_eta_rate/", "dws_phi_rate/", "mosa_eta_rate/", "mosa_phi_rate/"})
+      c.push_back(p + id);
+    c.push_back("states/mosa" + id + "/eta_rate");
+    c.push_back("states/mosa" + id + "/phi_rate");
+  }
+  for (int i = 1; i <= 3; ++i)
+    for (const char* a : {"theta_rate", "eta_rate", "phi_rate"})
+      c.push_back("states/sc" + std::to_string(i) + "/" + a);
+  return c;
+}
+
+// Duration in seconds as the first benchmark argument (86400: the one-day benchmark); the
+// second selects the SimProducts channels: 0 all 114, 1 the 57 the analysis reads.
 static void BM_ConstellationDay(benchmark::State& state) {
   const char* file = TTLSIM_SOURCE_DIR "/params/lisa.toml";
   closedloop::ConstellationConfig c;
@@ -38,6 +55,7 @@ static void BM_ConstellationDay(benchmark::State& state) {
   c.dfacs = control::load_dfacs(file);
   c.key = NoiseKey{1, 2};
   c.adc_taps = instrument::default_adc_taps(16.0);
+  if (state.range(1) == 1) c.channels = analysis_channels();
   const orbits::KeplerianOrbits o;
   const auto n = static_cast<std::size_t>(state.range(0) * 16);
   std::size_t outputs = 0;
@@ -54,8 +72,10 @@ static void BM_ConstellationDay(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * n * 3));  // spacecraft steps
 }
 BENCHMARK(BM_ConstellationDay)
-    ->Arg(3600)
-    ->Arg(86400)
+    ->Args({3600, 0})
+    ->Args({86400, 0})
+    ->Args({3600, 1})
+    ->Args({86400, 1})
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->MeasureProcessCPUTime();

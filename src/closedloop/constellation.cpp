@@ -220,13 +220,9 @@ Constellation::Constellation(const orbits::Orbits& orbits, TimeGrid physics_grid
                      std::to_string(cfg_.decimation));
   if (cfg_.maneuver.type != ManeuverConfig::Type::none)
     maneuver_ = std::make_unique<ManeuverGenerator>(cfg_.maneuver, cfg_.dfacs, cfg_.params);
-  for (int i = 1; i <= 3; ++i) {
+  for (int i = 1; i <= 3; ++i)
     sc_.push_back(std::make_unique<Spacecraft>(i, orbits, grid_, cfg_, maneuver_.get()));
-    for (Series& s : spacecraft_channels(i)) out_.series.push_back(std::move(s));
-  }
-  if (cfg_.pi3_ttl_rates)
-    for (int i = 1; i <= 3; ++i)
-      for (Series& s : pi3_channels(i)) out_.series.push_back(std::move(s));
+  select_channels();
   adc_.reserve(out_.series.size());
   for (std::size_t c = 0; c < out_.series.size(); ++c) adc_.emplace_back(cfg_.adc_taps, cfg_.decimation);
   const std::size_t d = static_cast<std::size_t>(cfg_.decimation);
@@ -240,6 +236,38 @@ Constellation::Constellation(const orbits::Orbits& orbits, TimeGrid physics_grid
 }
 
 Constellation::~Constellation() = default;
+
+void Constellation::select_channels() {
+  std::vector<std::pair<Series, Source>> all;
+  for (std::size_t i = 0; i < n_sc; ++i) {
+    std::vector<Series> s = spacecraft_channels(static_cast<int>(i) + 1);
+    for (std::size_t c = 0; c < s.size(); ++c) all.push_back({std::move(s[c]), {i, false, c}});
+  }
+  if (cfg_.pi3_ttl_rates)
+    for (std::size_t i = 0; i < n_sc; ++i) {
+      std::vector<Series> s = pi3_channels(static_cast<int>(i) + 1);
+      for (std::size_t c = 0; c < s.size(); ++c) all.push_back({std::move(s[c]), {i, true, c}});
+    }
+  const auto wanted = [&](const std::string& n) {
+    return cfg_.channels.empty() ||
+           std::find(cfg_.channels.begin(), cfg_.channels.end(), n) != cfg_.channels.end();
+  };
+  for (const std::string& n : cfg_.channels)
+    if (std::none_of(all.begin(), all.end(), [&](const auto& a) { return a.first.name == n; }))
+      throw InputError("constellation: channels: no SimProducts channel '" + n +
+                       "' (allowed: the names of closedloop::spacecraft_channels, and pi3_channels with "
+                       "pi3_ttl_rates)");
+  for (auto& [series, source] : all)
+    if (wanted(series.name)) {
+      out_.series.push_back(std::move(series));
+      source_.push_back(source);
+    }
+}
+
+std::span<const double> Constellation::block(const Source& s) const {
+  const Spacecraft& c = *sc_[s.sc];
+  return s.pi3 ? c.pi3[s.channel] : c.out[s.channel];
+}
 
 const SpacecraftLoop& Constellation::loop(int sc) const {
   if (sc < 1 || sc > 3)
@@ -271,13 +299,8 @@ void Constellation::run_block(std::size_t n, const BlockSink& sink) {
   // Output index (before the warm-up crop) of the first ADC output of this block.
   const std::size_t d = static_cast<std::size_t>(cfg_.decimation);
   const std::size_t first_out = (position_ + d - 1) / d;
-  const std::size_t n_base = n_sc * n_channels_per_sc;
   for (std::size_t c = 0; c < out_.series.size(); ++c) {
-    const std::vector<double> y =
-        c < n_base
-            ? adc_[c].push(sc_[c / n_channels_per_sc]->out[c % n_channels_per_sc])
-            : adc_[c].push(
-                  sc_[(c - n_base) / n_pi3_channels_per_sc]->pi3[(c - n_base) % n_pi3_channels_per_sc]);
+    const std::vector<double> y = adc_[c].push(block(source_[c]));
     const std::size_t skip = first_out >= warmup_ ? 0 : std::min(y.size(), warmup_ - first_out);
     std::vector<double>& data = out_.series[c].data;
     data.insert(data.end(), y.begin() + static_cast<std::ptrdiff_t>(skip), y.end());

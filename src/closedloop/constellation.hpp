@@ -20,6 +20,8 @@
 // DWS output with the orbit's angle).
 #include <functional>
 #include <memory>
+#include <span>
+#include <string>
 #include <vector>
 
 #include "closedloop/maneuver.hpp"
@@ -43,6 +45,10 @@ struct ConstellationConfig {
   std::size_t block = 4096;      // physics samples per block (a multiple of decimation)
   ManeuverConfig maneuver;       // sinusoidal guidance (type none: no guidance)
   bool pi3_ttl_rates = false;    // also produce mosa_{eta,phi}_rate_pi3 (breathing angle π/3)
+  // Names of the SimProducts channels to keep (empty: all), e.g. only those an analysis reads
+  // (57 of the 114). The others are still simulated (the loops need them) but skip the ADC and are
+  // not stored; the kept ones are the same numbers in the same order as in the full set.
+  std::vector<std::string> channels;
   // Plant states at t0 (default all zero = on target).
   PerSc<dynamics::PlantState> initial{
       {dynamics::PlantState::Zero(), dynamics::PlantState::Zero(), dynamics::PlantState::Zero()}};
@@ -84,6 +90,8 @@ class Constellation {
  private:
   struct Spacecraft;
   void run_block(std::size_t n, const BlockSink& sink);
+  // out_.series and source_ from cfg_.channels.
+  void select_channels();
 
   TimeGrid grid_;
   ConstellationConfig cfg_;
@@ -91,7 +99,16 @@ class Constellation {
   std::vector<std::unique_ptr<Spacecraft>> sc_;
   std::size_t position_ = 0;
   std::size_t warmup_ = 0;  // ADC outputs dropped at the start
+  // The 16 Hz block buffer of spacecraft sc_[sc] whose ADC output is a stored series.
+  struct Source {
+    std::size_t sc;
+    bool pi3;  // Spacecraft::pi3 (else Spacecraft::out)
+    std::size_t channel;
+  };
+  std::span<const double> block(const Source& s) const;
+
   SimProducts out_;
+  std::vector<Source> source_;  // per stored series
   std::vector<dsp::DecimatingFir> adc_;
 };
 

@@ -123,6 +123,28 @@ TEST(Constellation, SeedDeterminismAndStreaming) {
   EXPECT_LT(max_abs(z["dws_phi/12"]), 1e-6 * max_abs(a["dws_phi/12"]));
 }
 
+// A channel selection keeps exactly the named series, in the full set's order, with the full set's
+// numbers (only the ADC and the storage of the others are skipped); an unknown name is an input error.
+TEST(Constellation, ChannelSelectionKeepsTheSameNumbers) {
+  const orbits::KeplerianOrbits o;
+  const TimeGrid g = grid(200.0);
+  ConstellationConfig c = config(4);
+  c.pi3_ttl_rates = true;
+  const SimProducts all = closedloop::simulate_constellation(o, g, c);
+  c.channels = {"mosa_phi_rate_pi3/31", "tm_velocity/23", "states/sc2/eta_rate", "dws_eta_rate/12"};
+  const SimProducts some = closedloop::simulate_constellation(o, g, c);
+  ASSERT_EQ(some.series.size(), 4u);
+  const char* order[] = {"dws_eta_rate/12", "states/sc2/eta_rate", "tm_velocity/23", "mosa_phi_rate_pi3/31"};
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(some.series[k].name, order[k]);
+    EXPECT_EQ(some.series[k].data, all[order[k]]) << order[k];
+  }
+  EXPECT_EQ(some.grid.t0, all.grid.t0);
+  EXPECT_EQ(some.grid.size, all.grid.size);
+  c.channels = {"dws_eta_rate/12", "dws_eta_rate/14"};
+  EXPECT_THROW(closedloop::simulate_constellation(o, g, c), InputError);
+}
+
 // The spacecraft are independent: perturbing spacecraft 1's initial state changes only its own
 // series; spacecraft 2 and 3 stay bit-identical (their noise streams and loops do not see sc1).
 TEST(Constellation, SpacecraftAreIndependent) {
