@@ -18,12 +18,12 @@ constexpr int max_iterations = 20;
 
 GeometricLtt::Solution GeometricLtt::solve(Mosa link, double t, const State& rx, double tau_guess) const {
   const int j = remote_sc_of(link);
-  double tau = tau_guess > 0.0 ? tau_guess : (rx.x - emitter_state(j, t).x).norm() / c;
+  double tau = tau_guess > 0.0 ? tau_guess : (rx.x - light_time_state(j, t).x).norm() / c;
   State tx;
   Vec3 D;
   double d = 0.0, shapiro_term = 0.0;
   for (int it = 0;; ++it) {
-    tx = emitter_state(j, t - tau);
+    tx = light_time_state(j, t - tau);
     D = rx.x - tx.x;
     d = D.norm();
     double next = d / c;
@@ -75,8 +75,8 @@ LinkSeries GeometricLtt::link_series(const TimeGrid& grid) const {
   for (Mosa m : all_mosas) guess[m] = 0.0;
   for (std::size_t k = 0; k < grid.size; ++k) {
     const double t = grid.time(k);
-    PerSc<State> rx;
-    for (int i = 1; i <= 3; ++i) rx.sc(i) = state(i, t);
+    PerSc<State> rx;  // t lies in the range checked above
+    for (int i = 1; i <= 3; ++i) rx.sc(i) = light_time_state(i, t);
     for (Mosa m : all_mosas) {
       // Warm start from the previous sample: τ moves by τ̇·dt ≲ 1e-8·dt, so 1–2 iterations remain.
       const Solution s = solve(m, t, rx.sc(sc_of(m)), guess[m]);

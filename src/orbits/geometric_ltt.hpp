@@ -22,9 +22,10 @@ class GeometricLtt : public Orbits {
 
  protected:
   explicit GeometricLtt(bool shapiro) : shapiro_(shapiro) {}
-  // The emitter's state at the emission time, which lies up to ~10 s before t_begin() for the
-  // first samples: implementations accept that margin.
-  virtual State emitter_state(int sc, double t) const = 0;
+  // Position and velocity of a spacecraft for the light-time solution (the acceleration is not
+  // used and may be left zero), without the range check of state(): emission times lie up to
+  // ~10 s before t_begin() for the first samples, and implementations accept that margin.
+  virtual State light_time_state(int sc, double t) const = 0;
 
  private:
   bool shapiro_;

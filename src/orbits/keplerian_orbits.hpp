@@ -36,7 +36,7 @@ class KeplerianOrbits final : public GeometricLtt {
   double period() const { return 2.0 * constants::pi / n_; }  // [s]
 
  protected:
-  State emitter_state(int sc, double t) const override { return kepler_state(sc, t); }
+  State light_time_state(int sc, double t) const override { return kepler_state(sc, t); }
 
  private:
   State kepler_state(int sc, double t) const;

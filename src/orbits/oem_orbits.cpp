@@ -229,9 +229,11 @@ State OemOrbits::state(int sc, double t) const {
   return eval(sc, t);
 }
 
-State OemOrbits::emitter_state(int sc, double t) const {
+State OemOrbits::light_time_state(int sc, double t) const {
   if (!(t >= t_begin_ - emission_margin && t <= t_end_)) check_time(t, "emitter state");
-  return eval(sc, t);
+  State s;  // the same pieces as eval(), without the acceleration
+  poly_.sc(sc).eval(t, 0, 3, s.x.data(), s.v.data());
+  return s;
 }
 
 }  // namespace ttlsim::orbits

@@ -69,7 +69,7 @@ class OemOrbits final : public GeometricLtt {
   static constexpr double emission_margin = 100.0;
 
  protected:
-  State emitter_state(int sc, double t) const override;
+  State light_time_state(int sc, double t) const override;  // x and v only
 
  private:
   State eval(int sc, double t) const;

@@ -23,7 +23,7 @@ PiecewisePoly PiecewisePoly::hermite(const std::vector<double>& t, std::size_t n
                                      std::size_t order, Fill fill) {
   check_samples(t, n_values, n_comp, 2);
   PiecewisePoly p;
-  p.t_ = t;
+  p.set_times(t);
   p.n_comp_ = n_comp;
   p.order_ = order;
   p.coef_.resize((t.size() - 1) * n_comp * order);
@@ -66,7 +66,7 @@ PiecewisePoly PiecewisePoly::lagrange(const std::vector<double>& t, const std::v
   check_samples(t, y.size(), n_comp, n_points);
   if (n_points < 2) throw Error("Lagrange interpolation needs at least 2 points");
   PiecewisePoly p;
-  p.t_ = t;
+  p.set_times(t);
   p.n_comp_ = n_comp;
   p.order_ = n_points;
   p.coef_.assign((t.size() - 1) * n_comp * n_points, 0.0);
@@ -104,29 +104,54 @@ PiecewisePoly PiecewisePoly::lagrange(const std::vector<double>& t, const std::v
   return p;
 }
 
-std::size_t PiecewisePoly::piece(double t) const {
-  const auto it = std::upper_bound(t_.begin(), t_.end(), t);
-  const std::size_t k = it == t_.begin() ? 0 : static_cast<std::size_t>(it - t_.begin()) - 1;
-  return std::min(k, t_.size() - 2);
+void PiecewisePoly::set_times(const std::vector<double>& t) {
+  t_ = t;
+  pieces_per_second_ = static_cast<double>(t.size() - 1) / (t.back() - t.front());
 }
 
-void PiecewisePoly::eval(double t, std::size_t c0, std::size_t n, double* y, double* dy, double* d2y) const {
+std::size_t PiecewisePoly::piece(double t) const {
+  // Orbit files are (nearly) uniformly sampled: guess the index from the mean spacing, then step
+  // to the piece (the same index a binary search gives, in O(1) instead of O(log n) per call).
+  const std::size_t last = t_.size() - 2;
+  if (t < t_[1]) return 0;
+  if (!(t < t_[last])) return last;  // also NaN, like upper_bound (every comparison false)
+  // Here t_1 ≤ t < t_last: the piece lies in [1, last − 1].
+  const double guess = (t - t_.front()) * pieces_per_second_;
+  std::size_t k = std::clamp(static_cast<std::size_t>(guess), std::size_t{1}, last - 1);
+  while (t < t_[k]) --k;
+  while (!(t < t_[k + 1])) ++k;
+  return k;
+}
+
+// Horner for p and its first `derivatives` derivatives together; each derivative only reads the
+// lower ones, so leaving the higher ones out does not change those computed.
+template <int derivatives>
+void PiecewisePoly::eval_pieces(double t, std::size_t c0, std::size_t n, double* y, double* dy,
+                                double* d2y) const {
   const std::size_t k = piece(t);
   const double h = t_[k + 1] - t_[k];
   const double s = (t - t_[k]) / h;
   for (std::size_t c = c0; c < c0 + n; ++c) {
     const double* q = &coef_[(k * n_comp_ + c) * order_];
-    // Horner for p, p', p'' together.
     double p0 = q[order_ - 1], p1 = 0.0, p2 = 0.0;
     for (std::size_t d = order_ - 1; d-- > 0;) {
-      p2 = p2 * s + 2.0 * p1;
-      p1 = p1 * s + p0;
+      if constexpr (derivatives >= 2) p2 = p2 * s + 2.0 * p1;
+      if constexpr (derivatives >= 1) p1 = p1 * s + p0;
       p0 = p0 * s + q[d];
     }
     y[c - c0] = p0;
-    if (dy) dy[c - c0] = p1 / h;
-    if (d2y) d2y[c - c0] = p2 / (h * h);
+    if (derivatives >= 1 && dy) dy[c - c0] = p1 / h;
+    if (derivatives >= 2) d2y[c - c0] = p2 / (h * h);
   }
+}
+
+void PiecewisePoly::eval(double t, std::size_t c0, std::size_t n, double* y, double* dy, double* d2y) const {
+  if (d2y)
+    eval_pieces<2>(t, c0, n, y, dy, d2y);
+  else if (dy)
+    eval_pieces<1>(t, c0, n, y, dy, nullptr);
+  else
+    eval_pieces<0>(t, c0, n, y, nullptr, nullptr);
 }
 
 }  // namespace ttlsim::orbits

@@ -38,8 +38,14 @@ class PiecewisePoly {
   template <class Fill>
   static PiecewisePoly hermite(const std::vector<double>& t, std::size_t n_values, std::size_t n_comp,
                                std::size_t order, Fill fill);
+  // Takes the sample times (strictly increasing, n ≥ 2) and prepares the piece search.
+  void set_times(const std::vector<double>& t);
+  // Index k of the piece holding t: the last k with t_k ≤ t, clamped to [0, n − 2].
   std::size_t piece(double t) const;
+  template <int derivatives>
+  void eval_pieces(double t, std::size_t c0, std::size_t n, double* y, double* dy, double* d2y) const;
   std::vector<double> t_;
+  double pieces_per_second_ = 0.0;      // (n − 1)/(t_{n−1} − t_0): first guess of the piece index
   std::size_t n_comp_ = 0, order_ = 0;  // order = degree + 1
   std::vector<double> coef_;            // [(piece * n_comp + c) * order + power]
 };

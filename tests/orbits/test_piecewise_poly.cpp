@@ -85,3 +85,39 @@ TEST(PiecewisePoly, LagrangeIsExactForItsDegreeWithTwoComponents) {
     EXPECT_NEAR(d1[1], q(tt, 1), 1e-11);
   }
 }
+
+// The piece search starts from a uniform-spacing guess: on a strongly non-uniform grid (spacings
+// growing 1.5× per sample) every value must still come from the piece holding t (the last t_k ≤ t,
+// clamped to the first/last piece outside), checked against cubic Hermite pieces evaluated here
+// from data that is no global polynomial, at the samples, just below them, between them and
+// outside. Leaving out derivatives must not change the value or the first derivative (bits).
+TEST(PiecewisePoly, FindsThePieceOnNonUniformGridsAndDerivativesAreIndependent) {
+  std::vector<double> t, y, dy;
+  for (int k = 0; k < 25; ++k) {
+    t.push_back(0.01 * (std::pow(1.5, k) - 1.0));
+    y.push_back(std::sin(3.7 * k));
+    dy.push_back(std::cos(1.3 * k));
+  }
+  const auto pp = PiecewisePoly::hermite3(t, y, dy, 1);
+  std::vector<double> probes = {t.front() - 1.0, t.back() + 5.0};
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    probes.push_back(t[k]);
+    probes.push_back(std::nextafter(t[k], -1e300));
+    if (k + 1 < t.size()) probes.push_back(0.3 * t[k] + 0.7 * t[k + 1]);
+  }
+  for (double tt : probes) {
+    std::size_t k = 0;
+    while (k + 2 < t.size() && t[k + 1] <= tt) ++k;
+    const double h = t[k + 1] - t[k], s = (tt - t[k]) / h;
+    const double want = (2 * s * s * s - 3 * s * s + 1) * y[k] + (s * s * s - 2 * s * s + s) * h * dy[k] +
+                        (-2 * s * s * s + 3 * s * s) * y[k + 1] + (s * s * s - s * s) * h * dy[k + 1];
+    double v0, v1, d1, v2, d1b, d2;
+    pp.eval(tt, 0, 1, &v0);
+    pp.eval(tt, 0, 1, &v1, &d1);
+    pp.eval(tt, 0, 1, &v2, &d1b, &d2);
+    EXPECT_NEAR(v0, want, 1e-9 * (1.0 + std::abs(want))) << "t = " << tt;
+    EXPECT_EQ(v0, v1);
+    EXPECT_EQ(v0, v2);
+    EXPECT_EQ(d1, d1b);
+  }
+}
