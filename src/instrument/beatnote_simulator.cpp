@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -20,9 +21,66 @@ std::size_t channel(Kind k, Mosa m) { return static_cast<std::size_t>(k) * n_mos
 
 double at(std::span<const double> s, std::size_t k) { return s.empty() ? 0.0 : s[k]; }
 
-void append(std::vector<double>& to, const std::vector<double>& from) {
-  to.insert(to.end(), from.begin(), from.end());
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"  // internal helpers only: no ABI crosses here
+// Four samples in one vector (GCC vector extension, SSE2 pairs on the baseline ISA). Lane q only
+// ever combines values of sample q, in the scalar order, so the sums are the scalar ones.
+using v4 = double __attribute__((vector_size(32)));
+[[gnu::always_inline]] inline v4 load4(const double* p) {
+  v4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
 }
+
+// Wider vector units give the same bits (no FMA is enabled, each lane only combines values of its
+// own sample in the scalar order), so the kernel is cloned for AVX-512 and AVX2, chosen at load time.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
+#define TTLSIM_BEAM_KERNEL __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define TTLSIM_BEAM_KERNEL
+#endif
+
+// D_ij by Lagrange interpolation: y[k] = Σ_j w[j·n + k]·x[start[k] + j], summed over j = 0 … m − 1
+// in order from 0. Runs of 16 samples whose stencils advance by one sample each (all but the
+// samples where ⌊t − τ⌋ skips or repeats, since |τ̇| ≪ 1) read the line as one contiguous
+// window, four samples per vector.
+TTLSIM_BEAM_KERNEL void interpolate(const double* w, std::size_t m, const double* x,
+                                    const std::int64_t* start, std::size_t n, double* y) {
+  constexpr std::size_t lanes = 16;
+  auto scalar = [&](std::size_t k) {
+    double acc = 0.0;
+    for (std::size_t j = 0; j < m; ++j) acc += w[j * n + k] * x[start[k] + static_cast<std::int64_t>(j)];
+    y[k] = acc;
+  };
+  auto contiguous = [&](std::size_t k0) {
+    for (std::size_t q = 1; q < lanes; ++q)
+      if (start[k0 + q] != start[k0] + static_cast<std::int64_t>(q)) return false;
+    return true;
+  };
+  std::size_t k0 = 0;
+  for (; k0 + lanes <= n; k0 += lanes) {
+    if (!contiguous(k0)) {
+      for (std::size_t k = k0; k < k0 + lanes; ++k) scalar(k);
+      continue;
+    }
+    v4 a0 = {}, a1 = {}, a2 = {}, a3 = {};
+    const double* xs = x + start[k0];
+    for (std::size_t j = 0; j < m; ++j) {
+      const double* wj = w + j * n + k0;
+      const double* xj = xs + j;
+      a0 += load4(wj) * load4(xj);
+      a1 += load4(wj + 4) * load4(xj + 4);
+      a2 += load4(wj + 8) * load4(xj + 8);
+      a3 += load4(wj + 12) * load4(xj + 12);
+    }
+    std::memcpy(y + k0, &a0, sizeof a0);
+    std::memcpy(y + k0 + 4, &a1, sizeof a1);
+    std::memcpy(y + k0 + 8, &a2, sizeof a2);
+    std::memcpy(y + k0 + 12, &a3, sizeof a3);
+  }
+  for (; k0 < n; ++k0) scalar(k0);
+}
+#pragma GCC diagnostic pop
 }  // namespace
 
 std::vector<double> default_adc_taps(double fs) { return dsp::kaiser_lowpass(240.0, 1.1, 2.9, fs); }
@@ -141,12 +199,7 @@ void BeatnoteSimulator::emit_block(std::size_t n, const SlotBlock& slots) {
                              std::string(name(ij)) + " outside the supported range (≥ 1 s, ≤ 20 s)");
     }
     dsp::lagrange_weights_transposed(order, mu, w, n);
-    std::fill(delayed.begin(), delayed.end(), 0.0);
-    for (std::size_t j = 0; j < m_w; ++j) {
-      const double* wj = w.data() + j * n;
-      const double* x = line.data() + j;
-      for (std::size_t k = 0; k < n; ++k) delayed[k] += wj[k] * x[start[k]];
-    }
+    interpolate(w.data(), m_w, line.data(), start.data(), n, delayed.data());
     for (std::size_t k = 0; k < n; ++k) {
       const double doppler = cfg_.doppler ? 1.0 - ltt.ltt_rate[ij][k] : 1.0;
       const double distant_beam =
@@ -158,11 +211,11 @@ void BeatnoteSimulator::emit_block(std::size_t n, const SlotBlock& slots) {
       rfi_b[k] = bench + nb.oms_rfi[ij][k];
       tmi_b[k] = bench + 2.0 * nu0_c * (at(slots.bench_velocity[ij], k) - v_tm) + nb.oms_tmi[ij][k];
     }
-    append(out_.beatnotes.isi[ij], adc_[channel(isi, ij)].push(isi_b));
-    append(out_.beatnotes.rfi[ij], adc_[channel(rfi, ij)].push(rfi_b));
-    append(out_.beatnotes.tmi[ij], adc_[channel(tmi, ij)].push(tmi_b));
-    append(out_.delays.tau[ij], adc_[channel(tau, ij)].push(ltt.ltt[ij]));
-    append(out_.delays.tau_dot[ij], adc_[channel(tau_dot, ij)].push(ltt.ltt_rate[ij]));
+    adc_[channel(isi, ij)].push(isi_b, out_.beatnotes.isi[ij]);
+    adc_[channel(rfi, ij)].push(rfi_b, out_.beatnotes.rfi[ij]);
+    adc_[channel(tmi, ij)].push(tmi_b, out_.beatnotes.tmi[ij]);
+    adc_[channel(tau, ij)].push(ltt.ltt[ij], out_.delays.tau[ij]);
+    adc_[channel(tau_dot, ij)].push(ltt.ltt_rate[ij], out_.delays.tau_dot[ij]);
   }
 
   // Keep only the history the next blocks can reach (all lines have one length and start).

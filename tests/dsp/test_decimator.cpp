@@ -60,6 +60,25 @@ TEST(DecimatingFir, BlockSizeInvariant) {
   }
 }
 
+// One sample per push computes every output alone; a whole push computes them four at a time in
+// vector lanes from the polyphase rows. Both must give the same bits for every kind of filter:
+// symmetric of odd and even length (paired taps, with and without a middle tap), asymmetric.
+TEST(DecimatingFir, VectorLanesEqualSingleOutputs) {
+  const std::vector<std::vector<double>> filters = {
+      kaiser_lowpass(240.0, 1.1, 2.9, 16.0), {0.1, 0.3, -0.2, -0.2, 0.3, 0.1}, {0.1, -0.25, 0.5, 0.7, 0.3}};
+  const auto x = test_signal(1001);
+  for (const auto& taps : filters)
+    for (int factor : {1, 2, 3, 4}) {
+      DecimatingFir lanes(taps, factor), single(taps, factor);
+      const auto whole = lanes.push(x);
+      std::vector<double> y;
+      for (double v : x) single.push(std::span<const double>(&v, 1), y);
+      ASSERT_EQ(y.size(), whole.size());
+      for (std::size_t i = 0; i < y.size(); ++i)
+        ASSERT_EQ(y[i], whole[i]) << taps.size() << " taps, factor " << factor << ", output " << i;
+    }
+}
+
 TEST(DecimatingFir, EqualsDirectConvolution) {
   const std::vector<double> taps = {0.1, -0.25, 0.5, 0.7, 0.3, -0.05, 0.02};
   const auto x = test_signal(200);
