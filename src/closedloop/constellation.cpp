@@ -300,9 +300,13 @@ void Constellation::run_block(std::size_t n, const BlockSink& sink) {
   const std::size_t d = static_cast<std::size_t>(cfg_.decimation);
   const std::size_t first_out = (position_ + d - 1) / d;
   for (std::size_t c = 0; c < out_.series.size(); ++c) {
-    const std::vector<double> y = adc_[c].push(block(source_[c]));
-    const std::size_t skip = first_out >= warmup_ ? 0 : std::min(y.size(), warmup_ - first_out);
     std::vector<double>& data = out_.series[c].data;
+    if (first_out >= warmup_) {  // past the start-up: straight into the series
+      adc_[c].push(block(source_[c]), data);
+      continue;
+    }
+    const std::vector<double> y = adc_[c].push(block(source_[c]));
+    const std::size_t skip = std::min(y.size(), warmup_ - first_out);
     data.insert(data.end(), y.begin() + static_cast<std::ptrdiff_t>(skip), y.end());
   }
   position_ += n;
