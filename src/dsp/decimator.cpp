@@ -20,11 +20,11 @@ using v4 = double __attribute__((vector_size(32)));
   return v;
 }
 
-// Wider vector units give the same bits in output4 (no FMA is enabled, and each lane only combines
-// values of its own output, in the scalar order), so it is cloned for AVX-512 and AVX2 and chosen
-// at load time (as the Lagrange kernels); test_decimator compares it with output().
+// AVX2 gives the same bits in output4 (each lane only combines values of its own output, in the
+// scalar order, and AVX2 has no FMA to contract into), so it is cloned for it and chosen at load
+// time; test_decimator compares it with output(). Not for AVX-512F, which implies FMA.
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
-#define TTLSIM_FIR_KERNEL __attribute__((target_clones("avx512f", "avx2", "default")))
+#define TTLSIM_FIR_KERNEL __attribute__((target_clones("avx2", "default")))
 #else
 #define TTLSIM_FIR_KERNEL
 #endif

@@ -32,10 +32,11 @@ using v4 = double __attribute__((vector_size(32)));
   return v;
 }
 
-// Wider vector units give the same bits (no FMA is enabled, each lane only combines values of its
-// own sample in the scalar order), so the kernel is cloned for AVX-512 and AVX2, chosen at load time.
+// AVX2 gives the same bits (each lane only combines values of its own sample in the scalar order,
+// and AVX2 has no FMA to contract into), so the kernel is cloned for it, chosen at load time. Not
+// for AVX-512F: it implies FMA, and GCC then contracts the scalar w·x + acc (one rounding fewer).
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
-#define TTLSIM_BEAM_KERNEL __attribute__((target_clones("avx512f", "avx2", "default")))
+#define TTLSIM_BEAM_KERNEL __attribute__((target_clones("avx2", "default")))
 #else
 #define TTLSIM_BEAM_KERNEL
 #endif
