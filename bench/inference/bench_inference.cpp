@@ -101,8 +101,8 @@ BENCHMARK(BM_SubtractionResidualSetup)->Unit(benchmark::kMillisecond)->Iteration
 void BM_AssembleOneDay(benchmark::State& st) {
   Day& d = day();
   FitInputs in;
-  in.dws = &d.rates;
-  in.truth = &d.rates;
+  in.dws = d.rates;
+  in.truth = d.rates;
   in.delays = &d.d;
   in.readout = tdi::inputs_of(d.readout);
   for (auto _ : st) benchmark::DoNotOptimize(assemble(in));

@@ -170,6 +170,39 @@ TTLSIM_KERNEL void kernel_contiguous(const double* w, std::size_t m, const doubl
     y[kk0] += f * g[kk0] * acc;
   }
 }
+
+// kernel_contiguous for four targets at once (stencils at x[i] + kk, factors f[i], outputs y[i]):
+// each weight vector is loaded once for the four, and every sample takes the path it takes in
+// kernel_contiguous (vector lanes for the first 16·⌊nb/16⌋ samples, the scalar loop after them:
+// the compiler may contract the scalar loop's multiply-adds in the AVX-512 clone), so the results
+// are the same bits.
+TTLSIM_KERNEL void kernel_contiguous4(const double* w, std::size_t m, const double* const* x, const double* g,
+                                      const double* f, std::size_t nb, double* const* y) {
+  constexpr std::size_t t = 4, step = 8;
+  const std::size_t vector_end = nb / lanes * lanes;
+  std::size_t kk0 = 0;
+  for (; kk0 < vector_end; kk0 += step) {
+    v4 a[t][2] = {};
+    for (std::size_t j = 0; j < m; ++j) {
+      const v4 w0 = load4(w + j * block + kk0), w1 = load4(w + j * block + kk0 + 4);
+      for (std::size_t i = 0; i < t; ++i) {
+        a[i][0] += w0 * load4(x[i] + kk0 + j);
+        a[i][1] += w1 * load4(x[i] + kk0 + j + 4);
+      }
+    }
+    for (std::size_t i = 0; i < t; ++i)
+      for (std::size_t r = 0; r < 2; ++r) {
+        double* yr = y[i] + kk0 + 4 * r;
+        store4(yr, load4(yr) + f[i] * load4(g + kk0 + 4 * r) * a[i][r]);
+      }
+  }
+  for (std::size_t i = 0; i < t; ++i)
+    for (std::size_t kk = kk0; kk < nb; ++kk) {
+      double acc = 0.0;
+      for (std::size_t j = 0; j < m; ++j) acc += w[j * block + kk] * x[i][kk + j];
+      y[i][kk] += f[i] * g[kk] * acc;
+    }
+}
 #pragma GCC diagnostic pop
 
 // The same for stencils starting at x + start[kk] (a block where the integer shift changes).
@@ -223,7 +256,21 @@ void accumulate_impl(std::size_t n, double fs, int order, bool constant, ShiftOf
       have_weights = true;
     }
     const double* g = gain.empty() ? ones.data() : gain.data() + k0;
-    for (const ShiftTarget& t : targets) {
+    std::size_t i = 0;
+    if (contiguous)
+      for (; i + 4 <= targets.size(); i += 4) {
+        const double* x[4];
+        double* y[4];
+        double f[4];
+        for (std::size_t q = 0; q < 4; ++q) {
+          x[q] = targets[i + q].x + st[0];
+          y[q] = targets[i + q].y + k0;
+          f[q] = targets[i + q].factor;
+        }
+        kernel_contiguous4(w.data(), m, x, g, f, nb, y);
+      }
+    for (; i < targets.size(); ++i) {
+      const ShiftTarget& t = targets[i];
       if (contiguous)
         kernel_contiguous(w.data(), m, t.x + st[0], g, t.factor, nb, t.y + k0);
       else

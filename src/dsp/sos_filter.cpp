@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "dsp/page_advice.hpp"
 
 namespace ttlsim::dsp {
 namespace {
@@ -88,28 +89,11 @@ std::size_t sosfiltfilt_padlen(const Sos& sos) {
 }
 
 std::vector<double> sosfiltfilt(const Sos& sos, std::span<const double> x) {
-  validate(sos);
-  const std::size_t pad = sosfiltfilt_padlen(sos);
-  const std::size_t n = x.size();
-  if (n <= pad) {
-    throw InputError("sosfiltfilt: signal has " + std::to_string(n) +
-                     " samples, needs more than padlen = " + std::to_string(pad));
-  }
-  // Odd extension: 2 x[0] - x[pad..1], x, 2 x[n-1] - x[n-2..n-1-pad].
-  std::vector<double> ext(n + 2 * pad);
-  for (std::size_t i = 0; i < pad; ++i) ext[i] = 2.0 * x[0] - x[pad - i];
-  std::copy(x.begin(), x.end(), ext.begin() + static_cast<std::ptrdiff_t>(pad));
-  for (std::size_t i = 0; i < pad; ++i) ext[pad + n + i] = 2.0 * x[n - 1] - x[n - 2 - i];
-
-  SosFilter f(sos);
-  f.set_steady_state(ext.front());
-  f.process(ext);
-  std::reverse(ext.begin(), ext.end());
-  f.set_steady_state(ext.front());
-  f.process(ext);
-  std::reverse(ext.begin(), ext.end());
-  return std::vector<double>(ext.begin() + static_cast<std::ptrdiff_t>(pad),
-                             ext.begin() + static_cast<std::ptrdiff_t>(pad + n));
+  std::vector<double> y(x.size());
+  const std::span<const double> in[] = {x};
+  const std::span<double> out[] = {y};
+  sosfiltfilt(sos, in, 0, out);
+  return y;
 }
 
 namespace {
@@ -118,19 +102,19 @@ namespace {
 #pragma GCC diagnostic ignored "-Wpsabi"  // internal, never crosses an ABI boundary
 // Four series in one vector (GCC vector extension: two SSE2 registers on x86-64). Lane q only ever
 // combines values of series q, in the scalar order of run() above.
-constexpr std::size_t lanes = 4;
-using v4 = double __attribute__((vector_size(32)));
+constexpr std::size_t filter_lanes = 4;
+using lane_vec = double __attribute__((vector_size(32)));
 
-// The recursion of run() on m interleaved samples (x[t·lanes + q]), forwards or backwards.
-void run_lanes(const Sos& sos, std::vector<v4>& z, double* x, std::size_t m, bool backwards) {
+// The recursion of run() on m interleaved samples (x[t·filter_lanes + q]), forwards or backwards.
+void run_lanes(const Sos& sos, std::vector<lane_vec>& z, double* x, std::size_t m, bool backwards) {
   const std::size_t ns = sos.sections.size();
   for (std::size_t i = 0; i < m; ++i) {
-    double* p = x + (backwards ? m - 1 - i : i) * lanes;
-    v4 cur;
+    double* p = x + (backwards ? m - 1 - i : i) * filter_lanes;
+    lane_vec cur;
     std::memcpy(&cur, p, sizeof cur);
     for (std::size_t s = 0; s < ns; ++s) {
       const auto& c = sos.sections[s];
-      const v4 out = c[0] * cur + z[2 * s];
+      const lane_vec out = c[0] * cur + z[2 * s];
       z[2 * s] = c[1] * cur - c[4] * out + z[2 * s + 1];
       z[2 * s + 1] = c[2] * cur - c[5] * out;
       cur = out;
@@ -140,8 +124,8 @@ void run_lanes(const Sos& sos, std::vector<v4>& z, double* x, std::size_t m, boo
 }
 
 // The state of set_steady_state(x0) for every lane's x0.
-void steady_state(const std::vector<std::array<double, 2>>& zi, const double* x0, std::vector<v4>& z) {
-  v4 x;
+void steady_state(const std::vector<std::array<double, 2>>& zi, const double* x0, std::vector<lane_vec>& z) {
+  lane_vec x;
   std::memcpy(&x, x0, sizeof x);
   for (std::size_t s = 0; s < zi.size(); ++s) {
     z[2 * s] = zi[s][0] * x;
@@ -172,25 +156,28 @@ void sosfiltfilt(const Sos& sos, std::span<const std::span<const double>> x, std
                        std::to_string(offset) + ", series 0 has " + std::to_string(n));
   const std::vector<std::array<double, 2>> zi = sosfilt_zi(sos);
   const std::size_t m = n + 2 * pad;
-  std::vector<double> ext(m * lanes);
-  std::vector<v4> z(2 * sos.sections.size());
-  for (std::size_t i0 = 0; i0 < x.size(); i0 += lanes) {
+  std::vector<double> ext;
+  ext.reserve(m * filter_lanes);
+  advise_huge_pages(ext.data(), m * filter_lanes * sizeof(double));
+  ext.resize(m * filter_lanes);
+  std::vector<lane_vec> z(2 * sos.sections.size());
+  for (std::size_t i0 = 0; i0 < x.size(); i0 += filter_lanes) {
     // Odd extension of each lane (the last series repeated in unused lanes).
-    for (std::size_t q = 0; q < lanes; ++q) {
+    for (std::size_t q = 0; q < filter_lanes; ++q) {
       const std::span<const double> xs = x[std::min(i0 + q, x.size() - 1)];
       double* e = ext.data() + q;
-      for (std::size_t i = 0; i < pad; ++i) e[i * lanes] = 2.0 * xs[0] - xs[pad - i];
-      for (std::size_t k = 0; k < n; ++k) e[(pad + k) * lanes] = xs[k];
-      for (std::size_t i = 0; i < pad; ++i) e[(pad + n + i) * lanes] = 2.0 * xs[n - 1] - xs[n - 2 - i];
+      for (std::size_t i = 0; i < pad; ++i) e[i * filter_lanes] = 2.0 * xs[0] - xs[pad - i];
+      for (std::size_t k = 0; k < n; ++k) e[(pad + k) * filter_lanes] = xs[k];
+      for (std::size_t i = 0; i < pad; ++i) e[(pad + n + i) * filter_lanes] = 2.0 * xs[n - 1] - xs[n - 2 - i];
     }
     steady_state(zi, ext.data(), z);
     run_lanes(sos, z, ext.data(), m, false);
-    steady_state(zi, ext.data() + (m - 1) * lanes, z);
+    steady_state(zi, ext.data() + (m - 1) * filter_lanes, z);
     run_lanes(sos, z, ext.data(), m, true);
-    for (std::size_t q = 0; q < lanes && i0 + q < x.size(); ++q) {
+    for (std::size_t q = 0; q < filter_lanes && i0 + q < x.size(); ++q) {
       const std::span<double> o = out[i0 + q];
-      const double* e = ext.data() + (pad + offset) * lanes + q;
-      for (std::size_t k = 0; k < o.size(); ++k) o[k] = e[k * lanes];
+      const double* e = ext.data() + (pad + offset) * filter_lanes + q;
+      for (std::size_t k = 0; k < o.size(); ++k) o[k] = e[k * filter_lanes];
     }
   }
 }

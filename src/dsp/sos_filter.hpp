@@ -40,14 +40,15 @@ std::size_t sosfiltfilt_padlen(const Sos& sos);
 // scipy sosfiltfilt(sos, x) with padtype 'odd' and the default pad length: odd extension of
 // padlen samples at both ends, forward pass from sosfilt_zi scaled by the first padded sample,
 // backward pass from sosfilt_zi scaled by the last forward output, then the padding is removed.
-// Throws InputError if x.size() <= padlen (the same condition as scipy).
+// Throws InputError if x.size() <= padlen (the same condition as scipy). Runs the multi-series
+// version below with one series.
 std::vector<double> sosfiltfilt(const Sos& sos, std::span<const double> x);
 
 // sosfiltfilt of several series of one length n at once, cropped:
 //   out[i][k] = sosfiltfilt(sos, x[i])[offset + k]   for k < out[i].size() (offset + size ≤ n).
-// Bit-identical to the single-series call: four series run side by side in vector lanes (plain
-// SSE2 pairs, no FMA), each lane with exactly scipy's operation order; the lanes only hide the
-// latency of the recursion. Throws InputError for mismatched lengths or n <= padlen.
+// Bit-identical to a scalar SosFilter forward-backward pass per series: four series run side by
+// side in vector lanes (plain SSE2 pairs, no FMA), each lane with exactly scipy's operation order;
+// the lanes only hide the latency of the recursion. Throws InputError for mismatched lengths or n <= padlen.
 void sosfiltfilt(const Sos& sos, std::span<const std::span<const double>> x, std::size_t offset,
                  std::span<const std::span<double>> out);
 

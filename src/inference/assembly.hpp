@@ -15,9 +15,9 @@
 namespace ttlsim::inference {
 
 struct FitInputs {
-  const AngleRates* dws = nullptr;    // DWS rates with readout noise (regressors)
-  const AngleRates* truth = nullptr;  // total MOSA rates without readout noise (TTL term); null:
-                                      // `readout` already contains its TTL (no reuse)
+  std::optional<RateViews> dws;    // DWS rates with readout noise (regressors)
+  std::optional<RateViews> truth;  // total MOSA rates without readout noise (TTL term); none:
+                                   // `readout` already contains its TTL (no reuse)
   const tdi::Delays* delays = nullptr;
   tdi::LinkInputs readout;  // per-link TDI inputs η of the readout (no TTL when truth is set)
   FilterSpec filter;
@@ -29,7 +29,7 @@ struct FitInputs {
 
 struct FitProblem {
   Segment segment;
-  LinearModel model;
+  LinearModel model;  // projection released (readout below is projected): solve only
   ReadoutModel readout;
   std::optional<double> sigma_inst;  // [Hz] std of the filtered no-TTL readout (with truth only)
   std::optional<SubtractionResidual> residual;

@@ -55,11 +55,12 @@ Coefficients predicted_bias(const BiasK& k, const Coefficients& c);
 // RMS of the bias for equal coefficients (Results: Inference Results): √(8(K_η3² + K_φ3²))·|C_eq|.
 double equal_bias_rms(const BiasK& k, double level);
 
-// Series [rad/s] on the output grid, filtered and cropped like the fit data before the statistics.
+// Series [rad/s] on the output grid, filtered and cropped like the fit data before the statistics
+// (views: the series must outlive the struct).
 struct JitterSeries {
-  PerSc<std::vector<double>> theta, h, phi_sc;  // spacecraft jitter rates
-  PerMosa<std::vector<double>> eta, phi;        // MOSA jitter rates
-  PerMosa<std::vector<double>> n_eta, n_phi;    // DWS readout noise rates
+  PerSc<std::span<const double>> theta, h, phi_sc;  // spacecraft jitter rates
+  PerMosa<std::span<const double>> eta, phi;        // MOSA jitter rates
+  PerMosa<std::span<const double>> n_eta, n_phi;    // DWS readout noise rates
 };
 JitterStats jitter_stats(const JitterSeries& j, const Filter& f, const Segment& s, double tau, double fs);
 

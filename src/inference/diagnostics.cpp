@@ -44,14 +44,13 @@ Coefficients error_estimate(const LinearModel& m, double sigma, double a_heur) {
   return e;
 }
 
-Eigen::MatrixXd dws_correlation(const PerMosa<std::vector<double>>& eta,
-                                const PerMosa<std::vector<double>>& phi, const Filter& f, const Segment& s) {
+Eigen::MatrixXd dws_correlation(const RateViews& dws, const Filter& f, const Segment& s) {
   const Eigen::Index n = Eigen::Index(s.fit_size());
   Eigen::MatrixXd x(n, 12);
   std::vector<std::span<const double>> in;
   std::vector<std::span<double>> out;
   for (std::size_t k = 0; k < n_mosa; ++k) {
-    in.insert(in.end(), {eta[k], phi[k]});
+    in.insert(in.end(), {dws.eta[k], dws.phi[k]});
     out.insert(out.end(), {{x.col(Eigen::Index(k)).data(), std::size_t(n)},
                            {x.col(Eigen::Index(6 + k)).data(), std::size_t(n)}});
   }

@@ -34,8 +34,7 @@ Coefficients error_estimate(const LinearModel& m, double sigma_inst, double a_he
 
 // Correlation matrix (App. E, Fig. ls-dws-correlations) of 12 channels ordered η12 … η32, φ12 … φ32:
 // each series filtered with f and cropped to s, then Pearson correlation.
-Eigen::MatrixXd dws_correlation(const PerMosa<std::vector<double>>& eta,
-                                const PerMosa<std::vector<double>>& phi, const Filter& f, const Segment& s);
+Eigen::MatrixXd dws_correlation(const RateViews& dws, const Filter& f, const Segment& s);
 
 // TTL subtraction residual (Results: Fig. ttl-sub-simple): the difference between subtracting
 // A_lp·Ĉ and A_lp·C from the readout, A_lp the DWS regressors after TDI and a low-pass (order 5

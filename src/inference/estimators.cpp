@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "core/error.hpp"
@@ -20,13 +22,18 @@ struct LinearModel::Impl {
   Eigen::Index rows = 0;
   Eigen::VectorXd d;  // column norms of A
   Eigen::MatrixXd gram;
-  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr;
+  Eigen::MatrixXd qr_storage;  // A·D⁻¹, factorised in place (Householder vectors and R)
+  std::optional<Eigen::ColPivHouseholderQR<Eigen::Ref<Eigen::MatrixXd>>> qr;  // none once released
+  Eigen::PermutationMatrix<Eigen::Dynamic> p;
+  Eigen::Index rank = 0;
   Eigen::MatrixXd r;   // R (24 × 24, upper triangular)
   Eigen::MatrixXd rp;  // R·Pᵀ
   double cond = 0.0, cond_eq = 0.0;
 };
 
-LinearModel::LinearModel(const Eigen::MatrixXd& a) : impl_(std::make_unique<Impl>()) {
+LinearModel::LinearModel(const Eigen::MatrixXd& a) : LinearModel(Eigen::MatrixXd(a)) {}
+
+LinearModel::LinearModel(Eigen::MatrixXd&& a) : impl_(std::make_unique<Impl>()) {
   const Eigen::Index n = Eigen::Index(n_coeff);
   if (a.cols() != n || a.rows() < n)
     throw InputError("inference: regressor matrix must be 3N x 24 with 3N >= 24, got " +
@@ -39,15 +46,31 @@ LinearModel::LinearModel(const Eigen::MatrixXd& a) : impl_(std::make_unique<Impl
     if (!(m.d(j) > 0.0))
       throw InputError("inference: regressor column " + coeff_name(std::size_t(j)) + " is zero");
   m.gram = gram_of(a);
-  m.qr.compute(a * m.d.cwiseInverse().asDiagonal());
-  m.r = m.qr.matrixR().topLeftCorner(n, n).triangularView<Eigen::Upper>();
-  m.rp = m.r * m.qr.colsPermutation().transpose();
+  m.qr_storage = std::move(a);
+  const Eigen::VectorXd d_inv = m.d.cwiseInverse();
+  for (Eigen::Index j = 0; j < n; ++j) m.qr_storage.col(j) *= d_inv(j);  // A·D⁻¹ in place
+  m.qr.emplace(m.qr_storage);
+  m.p = m.qr->colsPermutation();
+  m.rank = m.qr->rank();
+  m.r = m.qr->matrixR().topLeftCorner(n, n).triangularView<Eigen::Upper>();
+  m.rp = m.r * m.p.transpose();
   const Eigen::VectorXd sv_eq = Eigen::JacobiSVD<Eigen::MatrixXd>(m.r).singularValues();
   const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(m.rp * m.d.asDiagonal()).singularValues();
   const double inf = std::numeric_limits<double>::infinity();
   m.cond_eq = sv_eq(n - 1) > 0.0 ? sv_eq(0) / sv_eq(n - 1) : inf;
   m.cond = sv(n - 1) > 0.0 ? sv(0) / sv(n - 1) : inf;
 }
+
+void LinearModel::release_projection() {
+  impl_->qr.reset();
+  impl_->qr_storage = Eigen::MatrixXd();
+}
+
+namespace {
+void check_projectable(const std::optional<Eigen::ColPivHouseholderQR<Eigen::Ref<Eigen::MatrixXd>>>& qr) {
+  if (!qr) throw std::logic_error("inference: the model's Householder vectors were released");
+}
+}  // namespace
 
 LinearModel::~LinearModel() = default;
 LinearModel::LinearModel(LinearModel&&) noexcept = default;
@@ -57,7 +80,7 @@ std::size_t LinearModel::rows() const { return std::size_t(impl_->rows); }
 const Eigen::MatrixXd& LinearModel::gram() const { return impl_->gram; }
 double LinearModel::condition() const { return impl_->cond; }
 double LinearModel::condition_equilibrated() const { return impl_->cond_eq; }
-Eigen::Index LinearModel::rank() const { return impl_->qr.rank(); }
+Eigen::Index LinearModel::rank() const { return impl_->rank; }
 
 Projected LinearModel::project(const Eigen::VectorXd& s) const {
   const Impl& m = *impl_;
@@ -65,8 +88,9 @@ Projected LinearModel::project(const Eigen::VectorXd& s) const {
     throw InputError("inference: readout has " + std::to_string(s.size()) + " samples, regressors " +
                      std::to_string(m.rows));
   if (!s.allFinite()) throw InputError("inference: readout has non-finite values");
+  check_projectable(m.qr);
   Eigen::VectorXd qs = s;
-  qs.applyOnTheLeft(m.qr.householderQ().transpose());
+  qs.applyOnTheLeft(m.qr->householderQ().transpose());
   Projected p;
   p.q = qs.head(Eigen::Index(n_coeff));
   // Aᵀs = D·P·Rᵀ·q since A = Q₁·R·Pᵀ·D: exact for the part of s that A sees.
@@ -78,7 +102,8 @@ std::pair<Eigen::MatrixXd, Eigen::MatrixXd> LinearModel::project_columns(Eigen::
   const Impl& m = *impl_;
   if (x.rows() != m.rows) throw InputError("inference: matrix rows differ from the regressors'");
   if (!x.allFinite()) throw InputError("inference: matrix has non-finite values");
-  x.applyOnTheLeft(m.qr.householderQ().transpose());
+  check_projectable(m.qr);
+  x.applyOnTheLeft(m.qr->householderQ().transpose());
   Eigen::MatrixXd q = x.topRows(Eigen::Index(n_coeff));
   Eigen::MatrixXd at = m.d.asDiagonal() * (m.rp.transpose() * q);
   return {std::move(q), std::move(at)};
@@ -102,10 +127,10 @@ Coefficients LinearModel::solve(const Projected& s, double lambda) const {
   const Impl& m = *impl_;
   const Eigen::Index n = Eigen::Index(n_coeff);
   if (lambda == 0.0) {
-    const Eigen::Index r = m.qr.rank();
+    const Eigen::Index r = m.rank;
     Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
     z.head(r) = m.r.topLeftCorner(r, r).triangularView<Eigen::Upper>().solve(s.q.head(r));
-    const Eigen::VectorXd y = m.qr.colsPermutation() * z;
+    const Eigen::VectorXd y = m.p * z;
     return to_coefficients(y.cwiseQuotient(m.d));
   }
   Eigen::MatrixXd b(2 * n, n);

@@ -36,6 +36,8 @@ class LinearModel {
  public:
   // a: 3N × 24, finite, 3N ≥ 24; throws InputError otherwise.
   explicit LinearModel(const Eigen::MatrixXd& a);
+  // The same, factorising a's storage in place (no second 3N × 24 matrix).
+  explicit LinearModel(Eigen::MatrixXd&& a);
   ~LinearModel();
   LinearModel(LinearModel&&) noexcept;
   LinearModel& operator=(LinearModel&&) noexcept;
@@ -45,6 +47,10 @@ class LinearModel {
   double condition() const;               // 2-norm condition number of A
   double condition_equilibrated() const;  // of A·D⁻¹ (what the QR solve works with)
   Eigen::Index rank() const;              // numerical rank found by the pivoted QR
+
+  // Frees the 3N × 24 Householder vectors once every readout is projected: project() and
+  // project_columns() then throw std::logic_error; solving, rank and conditions stay.
+  void release_projection();
 
   Projected project(const Eigen::VectorXd& s) const;
   // Q₁ᵀX and AᵀX of the columns of x (3N × m), as 24 × m matrices.

@@ -10,21 +10,28 @@ namespace ttlsim::inference {
 namespace {
 constexpr double scale = -constants::nu0 / constants::c;  // −ν0/c [Hz·s/m]
 
-void check_length(const std::vector<double>& x, std::size_t n, const char* what, Mosa m) {
+void check_length(std::span<const double> x, std::size_t n, const char* what, Mosa m) {
   if (x.size() != n)
     throw InputError(std::string("regressors: ") + what + "/" + std::string(name(m)) + " has " +
                      std::to_string(x.size()) + " samples, the delays have " + std::to_string(n));
 }
 }  // namespace
 
-RegressorInputs::RegressorInputs(const AngleRates& rates, const tdi::Delays& d, const tdi::Options& opt)
+RateViews::RateViews(const AngleRates& r) {
+  for (Mosa m : all_mosas) {
+    eta[m] = r.eta[m];
+    phi[m] = r.phi[m];
+  }
+}
+
+RegressorInputs::RegressorInputs(const RateViews& rates, const tdi::Delays& d, const tdi::Options& opt)
     : n_(d.size()) {
   for (std::size_t k = 0; k < n_coeff; ++k) {
     const CoeffId id = coeff_id(k);
-    const std::vector<double>& x = id.angle == Angle::eta ? rates.eta[id.mosa] : rates.phi[id.mosa];
+    const std::span<const double> x = id.angle == Angle::eta ? rates.eta[id.mosa] : rates.phi[id.mosa];
     check_length(x, n_, id.angle == Angle::eta ? "eta_rate" : "phi_rate", id.mosa);
     if (id.side == Side::rx) {
-      series_[k] = x;
+      series_[k].assign(x.begin(), x.end());
       valid_[k] = {0, n_};
     } else {
       dsp::Shifted s = tdi::doppler_delay(d, tdi::Chain{link_of(id)}, x, opt);

@@ -26,12 +26,19 @@ namespace ttlsim::inference {
 struct AngleRates {
   PerMosa<std::vector<double>> eta, phi;
 };
+// The same rates as non-owning views (e.g. of the simulation's channels, which are not copied);
+// the viewed series must outlive the view.
+struct RateViews {
+  PerMosa<std::span<const double>> eta, phi;
+  RateViews() = default;
+  RateViews(const AngleRates& r);  // NOLINT(google-explicit-constructor): views of r's series
+};
 
 // The 24 per-link regressor inputs, scaled by −ν0/c, built once (12 Doppler delays).
 class RegressorInputs {
  public:
   // Throws InputError unless all twelve series have the delays' length.
-  RegressorInputs(const AngleRates& rates, const tdi::Delays& d, const tdi::Options& opt = {});
+  RegressorInputs(const RateViews& rates, const tdi::Delays& d, const tdi::Options& opt = {});
 
   std::size_t size() const { return n_; }
   // The single non-zero link input of column k (in link link_of(coeff_id(k))) [Hz·rad/m].

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "dsp/page_advice.hpp"
 #include "inference/diagnostics.hpp"
 #include "pipeline/bulk.hpp"
 
@@ -20,12 +21,6 @@ const std::vector<double>& channel(const closedloop::SimProducts& p, const std::
   return p[name];
 }
 
-std::vector<double> minus(const std::vector<double>& a, const std::vector<double>& b) {
-  std::vector<double> d(a.size());
-  for (std::size_t k = 0; k < a.size(); ++k) d[k] = a[k] - b[k];
-  return d;
-}
-
 SimulationViews make_views(const SimulationData& d) {
   SimulationViews v;
   const closedloop::SimProducts& p = d.loop;
@@ -38,9 +33,8 @@ SimulationViews make_views(const SimulationData& d) {
     v.truth.phi[m] = channel(p, "mosa_phi" + truth_suffix + id);
     v.jitter.eta[m] = channel(p, "states/mosa" + id + "/eta_rate");
     v.jitter.phi[m] = channel(p, "states/mosa" + id + "/phi_rate");
-    // Readout noise rate: DWS rate with noise minus the noise-free one (App. C's n_η, n_φ).
-    v.jitter.n_eta[m] = minus(v.dws.eta[m], channel(p, "mosa_eta_rate/" + id));
-    v.jitter.n_phi[m] = minus(v.dws.phi[m], channel(p, "mosa_phi_rate/" + id));
+    v.noise_free.eta[m] = channel(p, "mosa_eta_rate/" + id);
+    v.noise_free.phi[m] = channel(p, "mosa_phi_rate/" + id);
   }
   for (int i = 1; i <= 3; ++i) {
     const std::string sc = "states/sc" + std::to_string(i) + "/";
@@ -58,10 +52,27 @@ std::string fit_key(const inference::FilterSpec& f, inference::Basis b) {
                      f.window ? fmt::format("{}|{}", f.window->t0, f.window->t1) : std::string("-"));
 }
 
+std::vector<double> minus(std::span<const double> a, std::span<const double> b) {
+  std::vector<double> d(a.size());
+  for (std::size_t k = 0; k < a.size(); ++k) d[k] = a[k] - b[k];
+  return d;
+}
+
 }  // namespace
 
+inference::AngleRates readout_noise(const SimulationViews& v) {
+  inference::AngleRates n;
+  for (Mosa m : all_mosas) {
+    n.eta[m] = minus(v.dws.eta[m], v.noise_free.eta[m]);
+    n.phi[m] = minus(v.dws.phi[m], v.noise_free.phi[m]);
+  }
+  return n;
+}
+
 PreparedSimulation::PreparedSimulation(SimulationData data)
-    : data_(std::move(data)), views_(make_views(data_)) {}
+    : data_(std::move(data)), views_(make_views(data_)) {
+  dsp::release_free_heap();  // the simulation's freed buffers, before the analysis's memory peak
+}
 
 inference::FilterSpec PreparedSimulation::filter_spec(const AnalysisConfig& a) const {
   inference::FilterSpec f;
@@ -86,8 +97,8 @@ const PreparedFit& PreparedSimulation::fit(const AnalysisConfig& a) const {
   for (const auto& [k, f] : fits_)
     if (k == key) return *f;
   inference::FitInputs in;
-  in.dws = &views_.dws;
-  in.truth = &views_.truth;
+  in.dws = views_.dws;
+  in.truth = views_.truth;
   in.delays = &data_.ifo.delays;
   in.readout = tdi::inputs_of(views_.readout);
   in.filter = spec;
@@ -97,9 +108,14 @@ const PreparedFit& PreparedSimulation::fit(const AnalysisConfig& a) const {
   const double fs = data_.ifo.grid.fs();
   const inference::Filter bp = inference::band_pass(spec, fs);
   const double tau = inference::mean_delay(data_.ifo.delays);
-  inference::BiasK bias =
-      inference::bias_k(inference::jitter_stats(views_.jitter, bp, problem.segment, tau, fs));
-  Eigen::MatrixXd corr = inference::dws_correlation(views_.dws.eta, views_.dws.phi, bp, problem.segment);
+  // The readout noise rates only for the statistics (not kept: 12 series).
+  const inference::AngleRates noise = readout_noise(views_);
+  inference::JitterSeries jitter = views_.jitter;
+  const inference::RateViews nv(noise);
+  jitter.n_eta = nv.eta;
+  jitter.n_phi = nv.phi;
+  inference::BiasK bias = inference::bias_k(inference::jitter_stats(jitter, bp, problem.segment, tau, fs));
+  Eigen::MatrixXd corr = inference::dws_correlation(views_.dws, bp, problem.segment);
   fits_.emplace_back(
       key, std::make_unique<PreparedFit>(PreparedFit{spec, std::move(problem), bias, std::move(corr)}));
   return *fits_.back().second;

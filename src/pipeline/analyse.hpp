@@ -18,14 +18,18 @@
 
 namespace ttlsim::pipeline {
 
-// What analyse() derives from one simulation, independent of the variant.
+// What analyse() derives from one simulation, independent of the variant: views of the
+// SimProducts channels (not copies) and the η of the readout.
 struct SimulationViews {
-  inference::AngleRates dws;    // DWS rates with readout noise (regressors)
-  inference::AngleRates truth;  // total MOSA rates without readout noise (TTL term)
-  tdi::LinkSeries readout;      // η of the no-TTL beatnotes
-  inference::JitterSeries jitter;
-  PerMosa<std::vector<double>> dws_eta_rate, dws_phi_rate;  // for the App. E correlations
+  inference::RateViews dws;         // DWS rates with readout noise (regressors)
+  inference::RateViews truth;       // total MOSA rates without readout noise (TTL term)
+  inference::RateViews noise_free;  // DWS rates without readout noise (mosa_eta_rate, mosa_phi_rate)
+  tdi::LinkSeries readout;          // η of the no-TTL beatnotes
+  inference::JitterSeries jitter;   // n_eta, n_phi empty: see readout_noise()
 };
+
+// The DWS readout noise rates n_η, n_φ of App. C: the DWS rates minus the noise-free ones.
+inference::AngleRates readout_noise(const SimulationViews& v);
 
 struct PreparedFit {
   inference::FilterSpec filter;
@@ -46,7 +50,7 @@ class PreparedSimulation {
 
  private:
   SimulationData data_;
-  SimulationViews views_;
+  SimulationViews views_;  // views into data_.loop
   mutable std::mutex mutex_;
   mutable std::vector<std::pair<std::string, std::unique_ptr<PreparedFit>>> fits_;
 };

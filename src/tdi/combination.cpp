@@ -1,15 +1,11 @@
 #include "tdi/combination.hpp"
 
-#include <sys/mman.h>
-
 #include <algorithm>
-#include <cstdlib>
-#include <functional>
 #include <map>
-#include <new>
 #include <stdexcept>
 #include <string>
-#include <tuple>
+
+#include "dsp/page_advice.hpp"
 
 namespace ttlsim::tdi {
 
@@ -47,25 +43,9 @@ Combination delayed(const Chain& c, Combination a) {
   return a.simplify();
 }
 
-namespace {
-// n doubles, 2 MiB aligned, advised to use transparent huge pages where the kernel has them.
-double* allocate_storage(std::size_t n) {
-  constexpr std::size_t huge = std::size_t{2} << 20;
-  const std::size_t bytes = std::max<std::size_t>(huge, (n * sizeof(double) + huge - 1) / huge * huge);
-  void* p = std::aligned_alloc(huge, bytes);
-  if (!p) throw std::bad_alloc();
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  madvise(p, bytes, MADV_HUGEPAGE);  // advice only: without huge pages nothing changes but speed
-#endif
-  return static_cast<double*>(p);
-}
-}  // namespace
-
-void PreparedCombination::FreeStorage::operator()(double* p) const { std::free(p); }
-
 PreparedCombination::PreparedCombination(std::vector<Combination> outputs, const Delays& d,
                                          const Options& opt)
-    : n_(d.size()), fs_(d.fs), order_(opt.data_order), outputs_(std::move(outputs)) {
+    : delays_(&d), opt_(opt), n_(d.size()), fs_(d.fs), order_(opt.data_order), outputs_(std::move(outputs)) {
   dsp::check_lagrange_order(opt.data_order);
   dsp::check_lagrange_order(opt.delay_order);
   std::map<Chain, std::vector<Use>> by_chain;  // sorted: a prefix comes before its extensions
@@ -74,76 +54,76 @@ PreparedCombination::PreparedCombination(std::vector<Combination> outputs, const
     n_inputs_ = std::max(n_inputs_, outputs_[o].n_inputs());
     for (const Term& t : outputs_[o].terms) by_chain[t.chain].push_back({o, t.input, t.factor});
   }
-  // Slots for the shift and Doppler series of every non-identity chain.
-  std::map<Chain, std::size_t> slot;
-  for (const auto& [c, u] : by_chain)
-    if (!c.empty()) slot.emplace(c, slot.size());
-  storage_.reset(allocate_storage(2 * slot.size() * n_));
-  auto series = [&](std::size_t s, std::size_t which) {
-    return std::span<double>(storage_.get() + (2 * s + which) * n_, n_);
-  };
-
-  // Depth-first over the tree of chain prefixes: each prefix (Ḋ_121 inside Ḋ_12131 …) is
-  // interpolated once; prefixes that are not themselves terms live in temporary series.
-  auto children = [&](const Chain& prefix) {
-    std::vector<Mosa> next;
-    for (const auto& [c, u] : by_chain)
-      if (c.size() > prefix.size() && std::equal(prefix.begin(), prefix.end(), c.begin()) &&
-          std::find(next.begin(), next.end(), c[prefix.size()]) == next.end())
-        next.push_back(c[prefix.size()]);
-    return next;
-  };
-  std::map<Chain, dsp::ValidRange> delay_valid;
-  std::function<void(const Chain&, std::span<const double>, std::span<const double>, dsp::ValidRange)> visit =
-      [&](const Chain& parent, std::span<const double> shift, std::span<const double> doppler,
-          dsp::ValidRange valid) {
-        for (Mosa l : children(parent)) {
-          Chain c = parent;
-          c.push_back(l);
-          std::vector<double> tmp_shift, tmp_doppler;
-          std::span<double> s_out, d_out;
-          if (slot.contains(c)) {
-            s_out = series(slot.at(c), 0);
-            d_out = series(slot.at(c), 1);
-          } else {
-            tmp_shift.resize(n_);
-            tmp_doppler.resize(n_);
-            s_out = tmp_shift;
-            d_out = tmp_doppler;
-          }
-          const dsp::ValidRange v = parent.empty()
-                                        ? first_link_into(d, l, s_out, d_out, opt)
-                                        : extend_into(d, shift, doppler, valid, l, s_out, d_out, opt);
-          delay_valid[c] = v;
-          visit(c, s_out, d_out, v);
-        }
-      };
-  visit({}, {}, {}, {0, n_});
+  // The prefix tree; inserting in sorted order appends every node's children in increasing order.
   for (auto& [c, uses] : by_chain) {
-    PreparedChain pc;
-    pc.chain = c;
-    if (c.empty()) {
-      pc.valid = {0, n_};
-    } else {
-      const std::size_t s = slot.at(c);
-      pc.shift = series(s, 0).data();
-      pc.doppler = series(s, 1).data();
-      pc.valid = dsp::intersect(delay_valid.at(c), dsp::shift_valid(series(s, 0), fs_, order_));
+    Node* node = &root_;
+    for (Mosa l : c) {
+      if (node->children.empty() || node->children.back().link != l)
+        node->children.push_back(Node{l, {}, {}});
+      node = &node->children.back();
     }
-    chains_.push_back(std::move(pc));
-    uses_.push_back(std::move(uses));
+    node->uses = std::move(uses);
+    chains_.push_back(c);
+    depth_ = std::max(depth_, c.size());
   }
 }
 
-dsp::ValidRange PreparedCombination::term_valid(const PreparedChain& c, dsp::ValidRange input_valid) const {
+struct PreparedCombination::Walk {
+  std::span<const InputSet> sets;
+  std::vector<Evaluated>& res;
+  std::vector<std::vector<double>> series;  // shift and Doppler factor of each depth's chain
+  std::vector<dsp::ShiftTarget> tasks;
+};
+
+dsp::ValidRange PreparedCombination::term_valid(const double* shift, dsp::ValidRange chain_valid,
+                                                dsp::ValidRange input_valid) const {
   const dsp::ValidRange in = dsp::intersect(input_valid, {0, n_});
-  if (c.chain.empty()) return in;
-  std::size_t first = c.valid.first, last = c.valid.last;
+  if (!shift) return in;
+  std::size_t first = chain_valid.first, last = chain_valid.last;
   const auto a = static_cast<std::int64_t>(in.first), b = static_cast<std::int64_t>(in.last);
-  auto start = [&](std::size_t k) { return dsp::stencil_start(k, c.shift[k], fs_, order_); };
+  auto start = [&](std::size_t k) { return dsp::stencil_start(k, shift[k], fs_, order_); };
   while (first < last && start(first) < a) ++first;
   while (last > first && start(last - 1) + order_ > b - 1) --last;
   return {first, last};
+}
+
+// One term chain (shift null: the identity) on every input set: the sets' valid ranges shrink to
+// its stencils, and its terms are accumulated into the outputs.
+void PreparedCombination::apply(Walk& w, const Node& node, const double* shift, const double* doppler,
+                                dsp::ValidRange valid) const {
+  for (std::size_t s = 0; s < w.sets.size(); ++s)
+    w.res[s].valid = dsp::intersect(w.res[s].valid, term_valid(shift, valid, w.sets[s].valid));
+  w.tasks.clear();
+  for (std::size_t s = 0; s < w.sets.size(); ++s)
+    for (const Use& u : node.uses)
+      if (!w.sets[s].series[u.input].empty())
+        w.tasks.push_back({w.sets[s].series[u.input].data(), w.res[s].out[u.output].data(), u.factor});
+  if (w.tasks.empty()) return;
+  if (!shift) {
+    for (const auto& t : w.tasks)
+      for (std::size_t k = 0; k < n_; ++k) t.y[k] += t.factor * t.x[k];
+    return;
+  }
+  dsp::accumulate_shifted(std::span<const double>(shift, n_), fs_, order_, w.tasks,
+                          std::span<const double>(doppler, n_), valid);
+}
+
+// The children of a chain (shift, doppler, delay_valid: the chain's series, empty for the root),
+// each computed into the series of its depth, applied if it is a term, then walked in turn.
+void PreparedCombination::visit(Walk& w, const Node& node, std::size_t depth, std::span<const double> shift,
+                                std::span<const double> doppler, dsp::ValidRange delay_valid) const {
+  for (const Node& child : node.children) {
+    std::vector<double>& s_out = w.series[2 * depth];
+    std::vector<double>& d_out = w.series[2 * depth + 1];
+    s_out.resize(n_);
+    d_out.resize(n_);
+    const dsp::ValidRange v =
+        depth == 0 ? first_link_into(*delays_, child.link, s_out, d_out, opt_)
+                   : extend_into(*delays_, shift, doppler, delay_valid, child.link, s_out, d_out, opt_);
+    if (!child.uses.empty())
+      apply(w, child, s_out.data(), d_out.data(), dsp::intersect(v, dsp::shift_valid(s_out, fs_, order_)));
+    visit(w, child, depth + 1, s_out, d_out, v);
+  }
 }
 
 std::vector<Evaluated> PreparedCombination::evaluate(std::span<const InputSet> sets) const {
@@ -160,29 +140,17 @@ std::vector<Evaluated> PreparedCombination::evaluate(std::span<const InputSet> s
                                     std::to_string(s) + " has " + std::to_string(set.series[i].size()) +
                                     " samples, delays have " + std::to_string(n_));
     res[s].out.resize(outputs_.size());
-    for (auto& y : res[s].out) y.assign(n_, 0.0);
-    res[s].valid = dsp::intersect(set.valid, {0, n_});
-    for (const PreparedChain& c : chains_)
-      res[s].valid = dsp::intersect(res[s].valid, term_valid(c, set.valid));
-  }
-
-  std::vector<dsp::ShiftTarget> tasks;
-  for (std::size_t ci = 0; ci < chains_.size(); ++ci) {
-    const PreparedChain& c = chains_[ci];
-    tasks.clear();
-    for (std::size_t s = 0; s < sets.size(); ++s)
-      for (const Use& u : uses_[ci])
-        if (!sets[s].series[u.input].empty())
-          tasks.push_back({sets[s].series[u.input].data(), res[s].out[u.output].data(), u.factor});
-    if (tasks.empty()) continue;
-    if (c.chain.empty()) {
-      for (const auto& t : tasks)
-        for (std::size_t k = 0; k < n_; ++k) t.y[k] += t.factor * t.x[k];
-      continue;
+    for (auto& y : res[s].out) {
+      y.reserve(n_);
+      dsp::advise_huge_pages(y.data(), n_ * sizeof(double));
+      y.assign(n_, 0.0);
     }
-    dsp::accumulate_shifted(std::span<const double>(c.shift, n_), fs_, order_, tasks,
-                            std::span<const double>(c.doppler, n_), c.valid);
+    res[s].valid = dsp::intersect(set.valid, {0, n_});
   }
+  Walk w{sets, res, std::vector<std::vector<double>>(2 * depth_), {}};
+  if (!root_.uses.empty()) apply(w, root_, nullptr, nullptr, {0, n_});
+  visit(w, root_, 0, {}, {}, {0, n_});
+  w.series.clear();
   for (auto& r : res)
     for (auto& y : r.out) {
       std::fill(y.begin(), y.begin() + static_cast<std::ptrdiff_t>(std::min(r.valid.first, n_)), 0.0);

@@ -4,7 +4,6 @@
 // built symbolically (sums, scalings, delays of combinations), then prepared once for a set of
 // delays and evaluated cheaply on any number of input sets.
 #include <cstddef>
-#include <memory>
 #include <span>
 #include <vector>
 
@@ -48,15 +47,18 @@ struct Evaluated {
   dsp::ValidRange valid;                 // samples unaffected by edges (the same for all outputs)
 };
 
-// Several output combinations prepared for one set of delays. Preparation computes, once per
-// distinct chain, the total shift and the Doppler factor of every sample (16 bytes per sample and
-// chain, in one block that asks the kernel for transparent huge pages: page faults dominate the
-// preparation otherwise). Evaluation computes each chain's Lagrange weights block
-// by block once and applies them to every input set of the call: pass all input sets that share
-// the delays (full readout and regressors) in one evaluate() call.
+// Several output combinations prepared for one set of delays (which must outlive the object).
+// Evaluation walks the tree of chain prefixes depth first (Ḋ_121 inside Ḋ_12131 …): each prefix's
+// total shift and Doppler factor (16 bytes per sample) is computed once from its parent's, every
+// chain that is a term computes its Lagrange weights block by block once and applies them to
+// every input set of the call, and a chain's series are dropped as soon as its subtree is done
+// (memory: the series of one root-to-leaf path, not of all 43 chains of X, Y, Z). The walk visits
+// the chains in lexicographic order, so the terms of every output are summed in that order. Pass
+// all input sets that share the delays (full readout and regressors) in one evaluate() call.
 class PreparedCombination {
  public:
   PreparedCombination(std::vector<Combination> outputs, const Delays& d, const Options& opt = {});
+  PreparedCombination(std::vector<Combination>, const Delays&&, const Options& = {}) = delete;
 
   std::size_t size() const { return n_; }
   std::size_t n_outputs() const { return outputs_.size(); }
@@ -68,30 +70,34 @@ class PreparedCombination {
   Evaluated evaluate(const InputSet& set) const;
 
  private:
-  struct PreparedChain {
-    Chain chain;                      // empty: identity (no shift, no Doppler factor)
-    const double* shift = nullptr;    // total shift s_k [s], in storage_
-    const double* doppler = nullptr;  // Doppler product, in storage_
-    dsp::ValidRange valid;            // delay interpolation and data stencil inside the series
-  };
-  struct FreeStorage {
-    void operator()(double* p) const;
-  };
   struct Use {  // term `factor · Ḋ_chain input` of output `output`
     std::size_t output;
     std::size_t input;
     double factor;
   };
-  dsp::ValidRange term_valid(const PreparedChain& c, dsp::ValidRange input_valid) const;
+  struct Node {                  // a chain prefix (the root is the identity)
+    Mosa link = Mosa::m12;       // innermost link added to the parent's chain
+    std::vector<Use> uses;       // empty: a prefix that is not itself a term
+    std::vector<Node> children;  // in increasing link order
+  };
+  struct Walk;  // evaluation state of one evaluate() call
+  void visit(Walk& w, const Node& node, std::size_t depth, std::span<const double> shift,
+             std::span<const double> doppler, dsp::ValidRange delay_valid) const;
+  void apply(Walk& w, const Node& node, const double* shift, const double* doppler,
+             dsp::ValidRange valid) const;
+  dsp::ValidRange term_valid(const double* shift, dsp::ValidRange chain_valid,
+                             dsp::ValidRange input_valid) const;
 
+  const Delays* delays_;
+  Options opt_;
   std::size_t n_;
   double fs_;
   int order_;
-  std::unique_ptr<double[], FreeStorage> storage_;
   std::vector<Combination> outputs_;
   std::size_t n_inputs_ = 0;
-  std::vector<PreparedChain> chains_;
-  std::vector<std::vector<Use>> uses_;  // per chain
+  std::vector<Chain> chains_;  // the term chains, sorted
+  Node root_;
+  std::size_t depth_ = 0;  // longest chain
 };
 
 }  // namespace ttlsim::tdi

@@ -42,12 +42,13 @@ struct LinkInputs {
 };
 LinkInputs inputs_of(const LinkSeries& s);
 
-// X, Y, Z prepared once for a set of delays (43 distinct chains, 0.7 KB per sample), evaluated on
-// many input sets: evaluate() computes each chain's Lagrange weights once per call and applies
-// them to every set, so pass the full readout and all regressors together.
+// X, Y, Z for a set of delays (which must outlive the object; 43 distinct chains), evaluated on
+// many input sets: evaluate() computes each chain's shift and Lagrange weights once per call and
+// applies them to every set, so pass the full readout and all regressors together.
 class MichelsonTdi {
  public:
   explicit MichelsonTdi(const Delays& d, const Options& opt = {});
+  explicit MichelsonTdi(const Delays&&, const Options& = {}) = delete;
   Michelson operator()(const LinkInputs& eta) const;
   std::vector<Michelson> evaluate(std::span<const LinkInputs> etas) const;
   const PreparedCombination& prepared() const { return xyz_; }

@@ -1,6 +1,7 @@
 // Lagrange fractional delay: analytic oracles (sinusoids, polynomials) and edge bookkeeping.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -131,6 +132,53 @@ TEST(Lagrange, ValidRangeAndZerosOutside) {
   EXPECT_EQ(rv.valid.last, r.valid.last);
   // A shift larger than the data leaves nothing valid.
   EXPECT_TRUE(shift(x, fs, -100.0 / fs, 31).valid.empty());
+}
+
+// accumulate_shifted on many targets at once (the kernel takes four at a time, sharing the weight
+// loads) against one target per call: every sample the same bits; and against a scalar sum
+// written from the public weights (to rounding: the compiler may contract the kernels' scalar
+// tails into fused multiply-adds). A time-varying shift whose integer part changes (blocks of both
+// kernels), block lengths with every tail length, and a gain series.
+TEST(Lagrange, ManyTargetsAreOneAtATimeBitForBit) {
+  const std::size_t n = 5000, n_targets = 7;
+  const int order = 31;
+  std::vector<double> s(n), gain(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = static_cast<double>(k) / fs;
+    s[k] = -8.3 - 2.0e-3 * t + 0.1 * std::sin(1e-3 * t);
+    gain[k] = 1.0 - 1e-8 * std::cos(2e-3 * t);
+  }
+  std::vector<std::vector<double>> x(n_targets);
+  for (std::size_t i = 0; i < n_targets; ++i)
+    x[i] = sampled(n, [&](double t) { return std::sin(0.3 * t * double(i + 1)) + 1e-3 * double(i) * t; });
+  const auto factor = [](std::size_t i) { return 0.75 - 0.25 * double(i); };
+  const ValidRange valid = shift_valid(s, fs, order);
+  ASSERT_GT(valid.size(), n - 100);
+  const FractionalShift fsh(fs, s, order);
+  for (std::size_t len = valid.size() - 20; len <= valid.size(); ++len) {  // last block: every tail
+    const ValidRange range{valid.first, valid.first + len};
+    std::vector<std::vector<double>> all(n_targets, std::vector<double>(n, 0.5)), one = all;
+    std::vector<ShiftTarget> targets;
+    for (std::size_t i = 0; i < n_targets; ++i) {
+      targets.push_back({x[i].data(), all[i].data(), factor(i)});
+      const ShiftTarget single{x[i].data(), one[i].data(), factor(i)};
+      accumulate_shifted(s, fs, order, std::span<const ShiftTarget>(&single, 1), gain, range);
+    }
+    accumulate_shifted(s, fs, order, targets, gain, range);
+    std::size_t differ = 0;
+    double worst = 0.0;
+    for (std::size_t i = 0; i < n_targets; ++i)
+      for (std::size_t k = range.first; k < range.last; ++k) {
+        differ += all[i][k] != one[i][k];
+        const std::vector<double> w = lagrange_weights(order, fsh.mu(k));
+        double acc = 0.0;
+        for (std::size_t j = 0; j <= std::size_t(order); ++j)
+          acc += w[j] * x[i][std::size_t(fsh.start(k)) + j];
+        worst = std::max(worst, std::abs(all[i][k] - (0.5 + factor(i) * gain[k] * acc)));
+      }
+    EXPECT_EQ(differ, 0u) << "range of " << len << " samples";
+    EXPECT_LT(worst, 1e-14) << "range of " << len << " samples";
+  }
 }
 
 TEST(Lagrange, RejectsEvenOrNonPositiveOrderAndBadSizes) {

@@ -1,8 +1,11 @@
-// The multi-series sosfiltfilt (four series in vector lanes) against the single-series one, which
-// test_butterworth.cpp checks against scipy: every output sample must be bit-identical, for band-
-// and low-pass designs (odd section counts), crops and a series count that leaves lanes unused.
+// The multi-series sosfiltfilt (four series in vector lanes, which the single-series call and so
+// test_butterworth.cpp's scipy comparison also run through) against an independent scalar
+// forward-backward pass built from the streaming SosFilter (direct form II transposed, one sample
+// at a time): every output sample must be bit-identical, for band- and low-pass designs (odd
+// section counts), crops and a series count that leaves lanes unused.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <span>
@@ -28,6 +31,23 @@ std::vector<double> series(std::size_t n, int i) {
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
+// scipy sosfiltfilt (padtype 'odd', default padlen) written out with the scalar SosFilter.
+std::vector<double> scalar_filtfilt(const Sos& sos, const std::vector<double>& x) {
+  const std::size_t pad = sosfiltfilt_padlen(sos), n = x.size();
+  std::vector<double> ext(n + 2 * pad);
+  for (std::size_t i = 0; i < pad; ++i) ext[i] = 2.0 * x[0] - x[pad - i];
+  std::copy(x.begin(), x.end(), ext.begin() + std::ptrdiff_t(pad));
+  for (std::size_t i = 0; i < pad; ++i) ext[pad + n + i] = 2.0 * x[n - 1] - x[n - 2 - i];
+  SosFilter f(sos);
+  f.set_steady_state(ext.front());
+  f.process(ext);
+  std::reverse(ext.begin(), ext.end());
+  f.set_steady_state(ext.front());
+  f.process(ext);
+  std::reverse(ext.begin(), ext.end());
+  return std::vector<double>(ext.begin() + std::ptrdiff_t(pad), ext.begin() + std::ptrdiff_t(pad + n));
+}
+
 void expect_lanes_match(const Sos& sos, std::size_t n_series, std::size_t n, std::size_t offset,
                         std::size_t len) {
   std::vector<std::vector<double>> x, y(n_series, std::vector<double>(len));
@@ -36,14 +56,14 @@ void expect_lanes_match(const Sos& sos, std::size_t n_series, std::size_t n, std
   const std::vector<std::span<double>> out(y.begin(), y.end());
   sosfiltfilt(sos, in, offset, out);
   for (std::size_t i = 0; i < n_series; ++i) {
-    const std::vector<double> want = sosfiltfilt(sos, x[i]);
+    const std::vector<double> want = scalar_filtfilt(sos, x[i]);
     std::size_t differ = 0;
     for (std::size_t k = 0; k < len; ++k) differ += !same_bits(y[i][k], want[offset + k]);
     EXPECT_EQ(differ, 0u) << "series " << i << " of " << n_series;
   }
 }
 
-TEST(SosfiltfiltLanes, BitIdenticalToOneSeriesAtATime) {
+TEST(SosfiltfiltLanes, BitIdenticalToScalarForwardBackward) {
   const Sos bp = butterworth(5, BandType::bandpass, {15e-3, 70e-3}, 4.0);
   const Sos lp = butterworth(5, BandType::lowpass, {70e-3}, 4.0);
   for (std::size_t n_series : {1u, 3u, 4u, 5u, 9u}) {

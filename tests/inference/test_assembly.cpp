@@ -23,8 +23,8 @@ TEST(Assembly, NoiseFreeSplitRecoversC) {
   const tdi::Delays d = test::kepler_like_delays(n);
   const AngleRates r = test::random_rates(n, 1e-9);
   FitInputs in;
-  in.dws = &r;
-  in.truth = &r;
+  in.dws = r;
+  in.truth = r;
   in.delays = &d;
   const FitProblem fp = assemble(in);
   ASSERT_TRUE(fp.sigma_inst.has_value());
@@ -55,15 +55,15 @@ TEST(Assembly, SplitEqualsBakedWithWindow) {
   baked.valid = ttl.valid;
   noise.valid = {0, n};
   FitInputs split;
-  split.dws = &dws;
-  split.truth = &truth;
+  split.dws = dws;
+  split.truth = truth;
   split.delays = &d;
   split.readout = tdi::inputs_of(noise);
   split.t_start = 100.0;
   split.filter.window = FitWindow{1300.0, 4900.0};
   split.residual = false;
   FitInputs bk = split;
-  bk.truth = nullptr;
+  bk.truth.reset();
   bk.readout = tdi::inputs_of(baked);
   const FitProblem a = assemble(split), b = assemble(bk);
   EXPECT_EQ(a.segment.fit_first, 4800u);
@@ -78,7 +78,7 @@ TEST(Assembly, SplitEqualsBakedWithWindow) {
   FitInputs bad = split;
   bad.filter.window = FitWindow{500.0, 4900.0};
   EXPECT_THROW(assemble(bad), InputError);
-  bad.dws = nullptr;
+  bad.dws.reset();
   EXPECT_THROW(assemble(bad), InputError);
 }
 

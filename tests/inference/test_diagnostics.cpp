@@ -79,7 +79,7 @@ TEST(DwsCorrelation, KnownCorrelation) {
   r.phi[Mosa::m13] = r.phi[Mosa::m12];
   for (double& x : r.phi[Mosa::m13]) x *= -2.0;
   const Segment s = plan_segment(FilterSpec{}, n, fs, 0.0, {0, n});
-  const Eigen::MatrixXd c = dws_correlation(r.eta, r.phi, band_pass(FilterSpec{}, fs), s);
+  const Eigen::MatrixXd c = dws_correlation(r, band_pass(FilterSpec{}, fs), s);
   ASSERT_EQ(c.rows(), 12);
   EXPECT_LE((c - c.transpose()).cwiseAbs().maxCoeff(), 1e-14);
   for (int i = 0; i < 12; ++i) EXPECT_NEAR(c(i, i), 1.0, 1e-12);

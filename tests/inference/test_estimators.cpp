@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <stdexcept>
 
 #include "core/error.hpp"
 #include "inference/diagnostics.hpp"
@@ -237,6 +238,23 @@ TEST(Estimators, OptimalLambdaIsALocalMinimumAndFlagged) {
     EXPECT_GE(rms(difference(m.solve(p, o.lambda / 1.5), st.c)), o.rms);
   }
   EXPECT_THROW(optimal_lambda(m, p, st.c, 1.0, 0.5), InputError);
+}
+
+// The in-place factorisation (moved matrix) is the copying one bit for bit; releasing the
+// Householder vectors keeps every solve and forbids further projections.
+TEST(Estimators, InPlaceFactorisationAndReleasedProjection) {
+  const Sim st = make_setup(16000, 0.2e-9, 3e-5, 0.02);
+  const LinearModel copied(st.a);
+  LinearModel moved{Eigen::MatrixXd(st.a)};
+  const Projected p = copied.project(st.s_baked), q = moved.project(st.s_baked);
+  EXPECT_EQ(p.q, q.q);
+  EXPECT_EQ(p.ats, q.ats);
+  moved.release_projection();
+  EXPECT_THROW(moved.project(st.s_baked), std::logic_error);
+  EXPECT_THROW(moved.project_columns(st.a), std::logic_error);
+  EXPECT_EQ(moved.rank(), copied.rank());
+  EXPECT_EQ(moved.condition(), copied.condition());
+  for (double lambda : {0.0, 1e-10}) EXPECT_EQ(moved.solve(p, lambda), copied.solve(p, lambda));
 }
 
 TEST(Estimators, BadShapes) {

@@ -82,7 +82,7 @@ class BulkSeries : public ::testing::Test {
   }
   // Σ_j c_j·col_j[k] over the 24 TDI columns of the given rates, channel `member`, compared with a
   // stored difference on the TDI valid range: max |stored − A·c| and max |A·c|.
-  static std::pair<double, double> compare(const tdi::Michelson& stored, const inference::AngleRates& rates,
+  static std::pair<double, double> compare(const tdi::Michelson& stored, const inference::RateViews& rates,
                                            const Coefficients& c, double sign) {
     const SimulationData& d = data();
     const tdi::MichelsonTdi tdi(d.ifo.delays);
@@ -134,9 +134,7 @@ TEST_F(BulkSeries, TtlMinusNoTtlIsTrueRegressorsTimesC) {
 // readout noise n (App. C), the TTL term does not.
 TEST_F(BulkSeries, TrueSubtractionLeavesReadoutNoiseTimesC) {
   const std::size_t n = data().ifo.grid.size;
-  inference::AngleRates noise;
-  noise.eta = sim_->views().jitter.n_eta;
-  noise.phi = sim_->views().jitter.n_phi;
+  const inference::AngleRates noise = readout_noise(sim_->views());
   const auto [worst, scale] =
       compare(diff("tdi_subtracted_true", "tdi_no_ttl", 0, n), noise, result_->c_true, -1.0);
   std::cout << "max |A_n·C| " << scale << " Hz, max |stored − (−A_n·C)| " << worst << " Hz\n";

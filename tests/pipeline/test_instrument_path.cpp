@@ -77,7 +77,7 @@ InstrumentRun run_instrument(const inference::Coefficients& c) {
 inference::Coefficients fit(const InstrumentRun& r, inference::Basis basis) {
   const tdi::LinkSeries eta = tdi::intermediate_variables(r.out.beatnotes, r.out.delays);
   inference::FitInputs in;
-  in.dws = &r.rates;
+  in.dws = r.rates;
   in.delays = &r.out.delays;
   in.readout = tdi::inputs_of(eta);
   in.t_start = r.out.grid.t0;

@@ -35,7 +35,8 @@ using testing::michelson_response;
 double transfer_error(const PerMosa<double>& tau, double f) {
   const std::size_t n = 2000;
   const double omega = 2 * std::numbers::pi * f, phase = 0.4;
-  const MichelsonTdi tdi(constant_delays(tau, n));
+  const Delays delays = constant_delays(tau, n);
+  const MichelsonTdi tdi(delays);
   double worst = 0.0;
   for (Mosa src : all_mosas) {
     std::vector<double> x(n);
@@ -87,7 +88,8 @@ TEST(Michelson, ValidRangeCoversLongestChain) {
   const std::size_t n = 1000;
   PerMosa<double> tau;
   for (Mosa m : all_mosas) tau[m] = 8.3;
-  const MichelsonTdi tdi(constant_delays(tau, n));
+  const Delays delays = constant_delays(tau, n);
+  const MichelsonTdi tdi(delays);
   const std::vector<double> x(n, 1.0);
   LinkInputs in;
   in.link[Mosa::m12] = x;
@@ -104,7 +106,8 @@ TEST(Michelson, AetIsOrthogonal) {
   const std::size_t n = 3000;
   PerMosa<double> tau;
   for (Mosa m : all_mosas) tau[m] = 8.2 + 0.05 * static_cast<double>(index(m));
-  const MichelsonTdi tdi(constant_delays(tau, n));
+  const Delays delays = constant_delays(tau, n);
+  const MichelsonTdi tdi(delays);
   std::mt19937_64 gen(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   PerMosa<std::vector<double>> eta;
