@@ -1,5 +1,6 @@
 #include "inference/filtering.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -114,7 +115,19 @@ void stack_into(std::span<const tdi::Michelson> cols, const Filter& f, const Seg
     }
     for (std::size_t c = 0; c < 3; ++c) y.emplace_back(out[j] + c * n, n);
   }
-  f.apply(x, s, y);
+  // A single-link regressor reaches only two of X, Y, Z: its third channel is identically zero
+  // and filters to zero, so it is written, not filtered.
+  std::vector<std::span<const double>> xf;
+  std::vector<std::span<double>> yf;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (std::all_of(x[i].begin(), x[i].end(), [](double v) { return v == 0.0; })) {
+      std::fill(y[i].begin(), y[i].end(), 0.0);
+    } else {
+      xf.push_back(x[i]);
+      yf.push_back(y[i]);
+    }
+  }
+  f.apply(xf, s, yf);
 }
 }  // namespace
 
