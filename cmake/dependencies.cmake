@@ -35,7 +35,10 @@ endif()
 # Warnings and (optionally) sanitizers for our own targets only. No -ffast-math, no -march=native:
 # results must be bit-reproducible on one build (DESIGN.md, Conventions).
 add_library(ttlsim_options INTERFACE)
-target_compile_options(ttlsim_options INTERFACE -Wall -Wextra -Wpedantic)
+# -ffp-contract=off: GCC contracts a*b + c into FMA (its default -ffp-contract=fast) wherever the target
+# has FMA, i.e. inside target_clones("avx512f"), so results would depend on whether the machine has
+# AVX-512 (docs/performance.md, "FMA in function clones").
+target_compile_options(ttlsim_options INTERFACE -Wall -Wextra -Wpedantic -ffp-contract=off)
 if(TTLSIM_SANITIZE)
   target_compile_options(ttlsim_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                   -fno-sanitize-recover=undefined)
