@@ -52,9 +52,10 @@ void split(double samples, std::int64_t& whole, double& mu) {
   }
 }
 
-// Wider vector units give bit-identical results in the kernels below (no FMA is enabled, and each
-// lane only combines values of its own sample, in the scalar order), so they are cloned for
-// AVX-512 and AVX2 and chosen at load time.
+// Wider vector units give bit-identical results in the kernels below (the build's -ffp-contract=off
+// keeps the compiler from fusing into FMA, which AVX-512F implies, and each lane only combines values
+// of its own sample, in the scalar order), so they are cloned for AVX-512 and AVX2 and chosen at
+// load time.
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
 #define TTLSIM_KERNEL __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
