@@ -5,30 +5,9 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "dsp/vector_lanes.hpp"
 
 namespace ttlsim::dsp {
-
-namespace {
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"  // internal helpers, inlined into output4: no ABI crosses here
-// Four outputs in one vector (GCC vector extension, SSE2 pairs on the baseline ISA); lane q only
-// combines values of output q, in the scalar order.
-using v4 = double __attribute__((vector_size(32)));
-[[gnu::always_inline]] inline v4 load4(const double* p) {
-  v4 v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-
-// AVX2 gives the same bits in output4 (each lane only combines values of its own output, in the
-// scalar order, and AVX2 has no FMA to contract into), so it is cloned for it and chosen at load
-// time; test_decimator compares it with output(). Not for AVX-512F, which implies FMA.
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
-#define TTLSIM_FIR_KERNEL __attribute__((target_clones("avx2", "default")))
-#else
-#define TTLSIM_FIR_KERNEL
-#endif
-}  // namespace
 
 DecimatingFir::DecimatingFir(std::vector<double> taps, int factor) : taps_(std::move(taps)), factor_(factor) {
   if (taps_.empty()) throw InputError("DecimatingFir: no taps, need at least one");
@@ -54,7 +33,9 @@ double DecimatingFir::output(const double* x) const {
   return (acc[0] + acc[1]) + (acc[2] + acc[3]);
 }
 
-TTLSIM_FIR_KERNEL void DecimatingFir::output4(std::size_t r, double* y) const {
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"  // v4 values inside the kernel: no ABI crosses here
+TTLSIM_LANE_KERNEL void DecimatingFir::output4(std::size_t r, double* y) const {
   const std::size_t l = taps_.size();
   const double* x = phase_.data() + r;
   const std::size_t* off = offset_.data();

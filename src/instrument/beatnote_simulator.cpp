@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "dsp/fir_design.hpp"
 #include "dsp/lagrange.hpp"
+#include "dsp/vector_lanes.hpp"
 
 namespace ttlsim::instrument {
 
@@ -21,31 +22,16 @@ std::size_t channel(Kind k, Mosa m) { return static_cast<std::size_t>(k) * n_mos
 
 double at(std::span<const double> s, std::size_t k) { return s.empty() ? 0.0 : s[k]; }
 
+using dsp::load4;
+using dsp::v4;
+
 #pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"  // internal helpers only: no ABI crosses here
-// Four samples in one vector (GCC vector extension, SSE2 pairs on the baseline ISA). Lane q only
-// ever combines values of sample q, in the scalar order, so the sums are the scalar ones.
-using v4 = double __attribute__((vector_size(32)));
-[[gnu::always_inline]] inline v4 load4(const double* p) {
-  v4 v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-
-// AVX2 gives the same bits (each lane only combines values of its own sample in the scalar order,
-// and AVX2 has no FMA to contract into), so the kernel is cloned for it, chosen at load time. Not
-// for AVX-512F: it implies FMA, and GCC then contracts the scalar w·x + acc (one rounding fewer).
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
-#define TTLSIM_BEAM_KERNEL __attribute__((target_clones("avx2", "default")))
-#else
-#define TTLSIM_BEAM_KERNEL
-#endif
-
+#pragma GCC diagnostic ignored "-Wpsabi"  // v4 values inside the kernel: no ABI crosses here
 // D_ij by Lagrange interpolation: y[k] = Σ_j w[j·n + k]·x[start[k] + j], summed over j = 0 … m − 1
 // in order from 0. Runs of 16 samples whose stencils advance by one sample each (all but the
 // samples where ⌊t − τ⌋ skips or repeats, since |τ̇| ≪ 1) read the line as one contiguous
 // window, four samples per vector.
-TTLSIM_BEAM_KERNEL void interpolate(const double* w, std::size_t m, const double* x,
+TTLSIM_LANE_KERNEL void interpolate(const double* w, std::size_t m, const double* x,
                                     const std::int64_t* start, std::size_t n, double* y) {
   constexpr std::size_t lanes = 16;
   auto scalar = [&](std::size_t k) {
