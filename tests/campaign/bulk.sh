@@ -90,11 +90,10 @@ set +e; "$TTLSIM" campaign replay two.h5 "$TB" > out.txt 2> err.txt; rc=$?; set 
 # kill -9 mid-campaign, then --resume: the arrays equal an uninterrupted run's, each stored once.
 write_spec slow.toml 3 1.0 "$STORAGE"  # 18 × 1 s on 2 workers: room for the status polls under load
 mpi 3 campaign run slow.toml --out ref.h5 2> ref.log
-setsid mpirun --oversubscribe --bind-to none -np 3 "$TTLSIM" campaign run slow.toml --out r.h5 2> run1.log &
-JOB=$!
+start_job run1.log 3 campaign run slow.toml --out r.h5
 wait_done r.h5 4 60
-kill -9 -- -"$JOB"
-wait_exit "$JOB" 30 run1.log
+signal_job KILL
+wait_job 30 run1.log
 BEFORE=$(done_count r.h5)
 echo "killed with $BEFORE of 18 tasks done"
 [ "$BEFORE" -lt 18 ] || fail "the campaign finished before the kill; make tasks slower"

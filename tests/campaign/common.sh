@@ -8,6 +8,15 @@ PY=/usr/bin/python3
 WORK=$(mktemp -d /tmp/ttlsim-campaign-test.XXXXXX)
 trap 'rm -rf "$WORK"' EXIT
 cd "$WORK"
+# On a failing command, name it and show the newest log: mpirun runs write their stderr there.
+show_failure() {
+  [[ $- == *e* ]] || return 0  # a failure the script tests for (set +e) is not one
+  echo "FAIL: line $1: $2" >&2
+  local log
+  log=$(ls -t -- *.log 2>/dev/null | head -1) || true
+  [ -z "$log" ] || { echo "--- last lines of $log:" >&2; tail -20 "$log" >&2; }
+}
+trap 'show_failure $LINENO "$BASH_COMMAND"' ERR
 
 fail() { echo "FAIL: $*" >&2; exit 1; }
 mpi() { local n=$1; shift; mpirun --oversubscribe --bind-to none -np "$n" "$TTLSIM" "$@"; }
@@ -49,6 +58,25 @@ wait_exit() {  # pid timeout_s log
   wait "$1"
   RC=$?
   set -e
+}
+# An mpirun job in its own session (JOB = its pid = the session id): Open MPI puts each rank in its
+# own process group, so only the session reaches mpirun and every rank at once.
+start_job() {  # log ranks campaign-run-args...
+  local log=$1 n=$2; shift 2
+  setsid mpirun --oversubscribe --bind-to none -np "$n" "$TTLSIM" "$@" 2> "$log" &
+  JOB=$!
+}
+# Send a signal to every process of the job's session (-KILL: mpirun and each rank die together).
+signal_job() { pkill "-$1" -s "$JOB" || true; }
+# Wait for mpirun (exit code in RC), then until every rank has exited too: a rank that still lives
+# holds the results lock, and a --resume started next would be refused.
+wait_job() {  # timeout_s log
+  wait_exit "$JOB" "$1" "$2"
+  local deadline=$((SECONDS + $1))
+  while ps -o stat= -s "$JOB" 2>/dev/null | grep -qv '^Z'; do
+    [ $SECONDS -lt $deadline ] || { ps -o pid,stat,args -s "$JOB"; fail "ranks of job $JOB still run $1 s after mpirun exited"; }
+    sleep 0.1
+  done
 }
 # A campaign spec: name seeds sleep_per_simulation [extra TOML]
 write_spec() {

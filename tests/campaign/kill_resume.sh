@@ -5,12 +5,10 @@ source "$(dirname "$0")/common.sh"
 write_spec spec.toml 4 0.25 ''   # 3 simulations × 4 seeds = 12 units of 0.25 s, 24 tasks
 mpi 3 campaign run spec.toml --out ref.h5 2> ref.log
 
-setsid mpirun --oversubscribe --bind-to none -np 3 "$TTLSIM" campaign run spec.toml --out r.h5 2> run1.log &
-JOB=$!
+start_job run1.log 3 campaign run spec.toml --out r.h5
 wait_done r.h5 6 60
-kill -9 -- -"$JOB"   # the whole process group: mpirun and every rank
-wait_exit "$JOB" 30 run1.log
-sleep 0.5
+signal_job KILL   # mpirun and every rank
+wait_job 30 run1.log
 BEFORE=$(done_count r.h5)
 echo "killed with $BEFORE tasks done"
 [ "$BEFORE" -lt 24 ] || fail "the campaign finished before the kill; make tasks slower"
@@ -38,11 +36,10 @@ assert f.attrs["runs"] == 2 and f.attrs["complete"] == 1
 PY
 
 # SIGTERM ends at once (no drain); --resume completes the campaign with equal results.
-setsid mpirun --oversubscribe --bind-to none -np 3 "$TTLSIM" campaign run spec.toml --out t.h5 2> term1.log &
-JOB=$!
+start_job term1.log 3 campaign run spec.toml --out t.h5
 wait_done t.h5 4 60
-kill -TERM "$JOB"
-wait_exit "$JOB" 30 term1.log
+kill -TERM "$JOB"   # mpirun forwards it to the ranks
+wait_job 30 term1.log
 [ "$RC" -ne 0 ] || fail "SIGTERM'd run exited 0"
 grep -q "draining" term1.log && fail "SIGTERM must not drain"
 mpi 3 campaign run spec.toml --out t.h5 --resume 2> term2.log
