@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <stdexcept>
 #include <string>
+
+#include "dsp/vector_lanes.hpp"
 
 namespace ttlsim::dsp {
 
@@ -52,22 +53,15 @@ void split(double samples, std::int64_t& whole, double& mu) {
   }
 }
 
-// Wider vector units give bit-identical results in the kernels below (the build's -ffp-contract=off
-// keeps the compiler from fusing into FMA, which AVX-512F implies, and each lane only combines values
-// of its own sample, in the scalar order), so they are cloned for AVX-512 and AVX2 and chosen at
-// load time.
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
-#define TTLSIM_KERNEL __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define TTLSIM_KERNEL
-#endif
-
+// The kernels below are cloned for AVX2 (dsp/vector_lanes.hpp): each lane only combines values of
+// its own sample, in the scalar order, and -ffp-contract=off keeps the clone from fusing
+// multiply-adds, so every clone gives the same bits.
 constexpr std::size_t weight_chunk = 128;  // offsets per call of weights_kernel
 
 // weights_with for nq ≤ weight_chunk offsets at once, transposed (w[j·stride + q]): the prefix
 // products go into w, then each is multiplied by its suffix product and c_j.
-TTLSIM_KERNEL void weights_kernel(const double* c, int order, const double* __restrict mu, std::size_t nq,
-                                  double* __restrict w, std::size_t stride) {
+TTLSIM_LANE_KERNEL void weights_kernel(const double* c, int order, const double* __restrict mu,
+                                       std::size_t nq, double* __restrict w, std::size_t stride) {
   const auto m = static_cast<std::size_t>(order) + 1;
   const double h = static_cast<double>((order - 1) / 2);
   for (std::size_t q = 0; q < nq; ++q) w[q] = 1.0;
@@ -134,20 +128,10 @@ constexpr std::size_t block = weight_chunk;  // samples per weight block ((order
 constexpr std::size_t lanes = 16;            // samples accumulated together in registers
 
 #pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"  // internal helpers, always inlined: no ABI crosses here
-// Four samples in one vector (GCC vector extension: SSE2 pairs by default, one AVX register in
-// the AVX2 clone). Lane q only ever combines values of sample q, in the scalar order.
-using v4 = double __attribute__((vector_size(32)));
-inline v4 load4(const double* p) {
-  v4 v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-inline void store4(double* p, const v4& v) { std::memcpy(p, &v, sizeof v); }
-
+#pragma GCC diagnostic ignored "-Wpsabi"  // load4 is inlined: no v4 crosses an ABI boundary
 // y[kk] += f·g[kk]·Σ_j w[j·block + kk]·x[kk + j] for nb samples whose stencils start at x + kk.
-TTLSIM_KERNEL void kernel_contiguous(const double* w, std::size_t m, const double* x, const double* g,
-                                     double f, std::size_t nb, double* y) {
+TTLSIM_LANE_KERNEL void kernel_contiguous(const double* w, std::size_t m, const double* x, const double* g,
+                                          double f, std::size_t nb, double* y) {
   std::size_t kk0 = 0;
   for (; kk0 + lanes <= nb; kk0 += lanes) {
     v4 a0 = {}, a1 = {}, a2 = {}, a3 = {};
@@ -174,11 +158,11 @@ TTLSIM_KERNEL void kernel_contiguous(const double* w, std::size_t m, const doubl
 
 // kernel_contiguous for four targets at once (stencils at x[i] + kk, factors f[i], outputs y[i]):
 // each weight vector is loaded once for the four, and every sample takes the path it takes in
-// kernel_contiguous (vector lanes for the first 16·⌊nb/16⌋ samples, the scalar loop after them:
-// the compiler may contract the scalar loop's multiply-adds in the AVX-512 clone), so the results
-// are the same bits.
-TTLSIM_KERNEL void kernel_contiguous4(const double* w, std::size_t m, const double* const* x, const double* g,
-                                      const double* f, std::size_t nb, double* const* y) {
+// kernel_contiguous (vector lanes for the first 16·⌊nb/16⌋ samples, the scalar loop after them),
+// so the results are the same bits.
+TTLSIM_LANE_KERNEL void kernel_contiguous4(const double* w, std::size_t m, const double* const* x,
+                                           const double* g, const double* f, std::size_t nb,
+                                           double* const* y) {
   constexpr std::size_t t = 4, step = 8;
   const std::size_t vector_end = nb / lanes * lanes;
   std::size_t kk0 = 0;

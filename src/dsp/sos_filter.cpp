@@ -1,11 +1,11 @@
 #include "dsp/sos_filter.hpp"
 
 #include <algorithm>
-#include <cstring>
 #include <string>
 
 #include "core/error.hpp"
-#include "dsp/page_advice.hpp"
+#include "core/page_advice.hpp"
+#include "dsp/vector_lanes.hpp"
 
 namespace ttlsim::dsp {
 namespace {
@@ -99,34 +99,31 @@ std::vector<double> sosfiltfilt(const Sos& sos, std::span<const double> x) {
 namespace {
 
 #pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"  // internal, never crosses an ABI boundary
-// Four series in one vector (GCC vector extension: two SSE2 registers on x86-64). Lane q only ever
+#pragma GCC diagnostic ignored "-Wpsabi"  // load4 is inlined: no v4 crosses an ABI boundary
+// Four series in one v4 (dsp/vector_lanes.hpp; two SSE2 registers, not cloned). Lane q only ever
 // combines values of series q, in the scalar order of run() above.
 constexpr std::size_t filter_lanes = 4;
-using lane_vec = double __attribute__((vector_size(32)));
 
 // The recursion of run() on m interleaved samples (x[t·filter_lanes + q]), forwards or backwards.
-void run_lanes(const Sos& sos, std::vector<lane_vec>& z, double* x, std::size_t m, bool backwards) {
+void run_lanes(const Sos& sos, std::vector<v4>& z, double* x, std::size_t m, bool backwards) {
   const std::size_t ns = sos.sections.size();
   for (std::size_t i = 0; i < m; ++i) {
     double* p = x + (backwards ? m - 1 - i : i) * filter_lanes;
-    lane_vec cur;
-    std::memcpy(&cur, p, sizeof cur);
+    v4 cur = load4(p);
     for (std::size_t s = 0; s < ns; ++s) {
       const auto& c = sos.sections[s];
-      const lane_vec out = c[0] * cur + z[2 * s];
+      const v4 out = c[0] * cur + z[2 * s];
       z[2 * s] = c[1] * cur - c[4] * out + z[2 * s + 1];
       z[2 * s + 1] = c[2] * cur - c[5] * out;
       cur = out;
     }
-    std::memcpy(p, &cur, sizeof cur);
+    store4(p, cur);
   }
 }
 
 // The state of set_steady_state(x0) for every lane's x0.
-void steady_state(const std::vector<std::array<double, 2>>& zi, const double* x0, std::vector<lane_vec>& z) {
-  lane_vec x;
-  std::memcpy(&x, x0, sizeof x);
+void steady_state(const std::vector<std::array<double, 2>>& zi, const double* x0, std::vector<v4>& z) {
+  const v4 x = load4(x0);
   for (std::size_t s = 0; s < zi.size(); ++s) {
     z[2 * s] = zi[s][0] * x;
     z[2 * s + 1] = zi[s][1] * x;
@@ -158,9 +155,9 @@ void sosfiltfilt(const Sos& sos, std::span<const std::span<const double>> x, std
   const std::size_t m = n + 2 * pad;
   std::vector<double> ext;
   ext.reserve(m * filter_lanes);
-  advise_huge_pages(ext.data(), m * filter_lanes * sizeof(double));
+  core::advise_huge_pages(ext.data(), m * filter_lanes * sizeof(double));
   ext.resize(m * filter_lanes);
-  std::vector<lane_vec> z(2 * sos.sections.size());
+  std::vector<v4> z(2 * sos.sections.size());
   for (std::size_t i0 = 0; i0 < x.size(); i0 += filter_lanes) {
     // Odd extension of each lane (the last series repeated in unused lanes).
     for (std::size_t q = 0; q < filter_lanes; ++q) {

@@ -15,6 +15,7 @@ using v4 = double __attribute__((vector_size(32)));
   std::memcpy(&v, p, sizeof v);
   return v;
 }
+[[gnu::always_inline]] inline void store4(double* p, const v4& v) { std::memcpy(p, &v, sizeof v); }
 #pragma GCC diagnostic pop
 
 }  // namespace ttlsim::dsp

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "core/error.hpp"
-#include "dsp/page_advice.hpp"
+#include "core/page_advice.hpp"
 
 namespace ttlsim::inference {
 
@@ -15,13 +15,13 @@ namespace {
 Eigen::MatrixXd stack_and_free(std::vector<tdi::Michelson>& cols, const Filter& f, const Segment& seg,
                                Basis b) {
   Eigen::MatrixXd a(Eigen::Index(3 * seg.fit_size()), Eigen::Index(cols.size()));
-  dsp::advise_huge_pages(a.data(), std::size_t(a.size()) * sizeof(double));
+  core::advise_huge_pages(a.data(), std::size_t(a.size()) * sizeof(double));
   constexpr std::size_t group = 4;  // 12 series: three full lanes of dsp::sosfiltfilt
   for (std::size_t j = 0; j < cols.size(); j += group) {
     const std::size_t g = std::min(group, cols.size() - j);
     stack_columns_into(std::span<const tdi::Michelson>(cols.data() + j, g), f, seg, b, a, Eigen::Index(j));
     for (std::size_t k = j; k < j + g; ++k) cols[k] = tdi::Michelson{};
-    dsp::release_free_heap();  // else the freed outputs stay resident beside the growing matrix
+    core::release_free_heap();  // else the freed outputs stay resident beside the growing matrix
   }
   cols.clear();
   return a;
@@ -64,7 +64,7 @@ FitProblem assemble(const FitInputs& in) {
     cols.pop_back();
     model.emplace(stack_and_free(cols, bp, seg, in.basis));
   }
-  dsp::release_free_heap();  // pass 1's freed TDI outputs, before pass 2 allocates its own
+  core::release_free_heap();  // pass 1's freed TDI outputs, before pass 2 allocates its own
   std::optional<double> sigma;
   std::optional<ReadoutModel> rm;
   {
@@ -84,7 +84,7 @@ FitProblem assemble(const FitInputs& in) {
     }
   }
   model->release_projection();  // every readout is projected: the Householder vectors can go
-  dsp::release_free_heap();     // pass 2's freed TDI outputs, before pass 3 allocates its own
+  core::release_free_heap();    // pass 2's freed TDI outputs, before pass 3 allocates its own
   std::optional<SubtractionResidual> res;
   if (in.residual) {
     const RegressorInputs dws(*in.dws, d, in.tdi_options);

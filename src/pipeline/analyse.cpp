@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
-#include "dsp/page_advice.hpp"
+#include "core/page_advice.hpp"
 #include "inference/diagnostics.hpp"
 #include "pipeline/bulk.hpp"
 
@@ -71,7 +71,7 @@ inference::AngleRates readout_noise(const SimulationViews& v) {
 
 PreparedSimulation::PreparedSimulation(SimulationData data)
     : data_(std::move(data)), views_(make_views(data_)) {
-  dsp::release_free_heap();  // the simulation's freed buffers, before the analysis's memory peak
+  core::release_free_heap();  // the simulation's freed buffers, before the analysis's memory peak
 }
 
 inference::FilterSpec PreparedSimulation::filter_spec(const AnalysisConfig& a) const {

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "dsp/page_advice.hpp"
+#include "core/page_advice.hpp"
 
 namespace ttlsim::tdi {
 
@@ -142,7 +142,7 @@ std::vector<Evaluated> PreparedCombination::evaluate(std::span<const InputSet> s
     res[s].out.resize(outputs_.size());
     for (auto& y : res[s].out) {
       y.reserve(n_);
-      dsp::advise_huge_pages(y.data(), n_ * sizeof(double));
+      core::advise_huge_pages(y.data(), n_ * sizeof(double));
       y.assign(n_, 0.0);
     }
     res[s].valid = dsp::intersect(set.valid, {0, n_});

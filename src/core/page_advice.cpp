@@ -1,4 +1,4 @@
-#include "dsp/page_advice.hpp"
+#include "core/page_advice.hpp"
 
 #include <sys/mman.h>
 #if defined(__GLIBC__)
@@ -7,7 +7,7 @@
 
 #include <cstdint>
 
-namespace ttlsim::dsp {
+namespace ttlsim::core {
 
 void advise_huge_pages(void* p, std::size_t bytes) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
@@ -27,4 +27,4 @@ void release_free_heap() {
 #endif
 }
 
-}  // namespace ttlsim::dsp
+}  // namespace ttlsim::core

@@ -5,7 +5,7 @@
 // of the next stage. Both are only advice: without them nothing changes but speed and RSS.
 #include <cstddef>
 
-namespace ttlsim::dsp {
+namespace ttlsim::core {
 
 // Asks the kernel to back the whole 2 MiB pages inside [p, p + bytes) with huge pages (Linux
 // madvise MADV_HUGEPAGE; a no-op elsewhere). Call before the memory is first touched.
@@ -15,4 +15,4 @@ void advise_huge_pages(void* p, std::size_t bytes);
 // a stage has freed its large temporaries, before the next one allocates.
 void release_free_heap();
 
-}  // namespace ttlsim::dsp
+}  // namespace ttlsim::core
