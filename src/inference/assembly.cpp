@@ -1,6 +1,8 @@
 #include "inference/assembly.hpp"
 
 #include <algorithm>
+#include <span>
+#include <vector>
 
 #include "core/error.hpp"
 #include "core/page_advice.hpp"
@@ -9,19 +11,30 @@ namespace ttlsim::inference {
 
 namespace {
 
-// The 3N × cols.size() stacked matrix of the filtered, cropped columns, filled a few columns at a
-// time and freeing each group's TDI outputs as it goes (returned to the system at once: the
-// matrix's fresh pages would otherwise come on top of them).
-Eigen::MatrixXd stack_and_free(std::vector<tdi::Michelson>& cols, const Filter& f, const Segment& seg,
-                               Basis b) {
-  Eigen::MatrixXd a(Eigen::Index(3 * seg.fit_size()), Eigen::Index(cols.size()));
-  core::advise_huge_pages(a.data(), std::size_t(a.size()) * sizeof(double));
+// One way of stacking TDI columns: the filter and the channel basis.
+struct Stacking {
+  const Filter* filter;
+  Basis basis;
+};
+
+// The 3N × cols.size() stacked matrices of the filtered, cropped columns, one per stacking, filled
+// a few columns at a time and freeing each group's TDI outputs as it goes (returned to the system
+// at once: the matrices' fresh pages would otherwise come on top of them).
+std::vector<Eigen::MatrixXd> stack_and_free(std::vector<tdi::Michelson>& cols, std::span<const Stacking> how,
+                                            const Segment& seg) {
+  std::vector<Eigen::MatrixXd> a(how.size());
+  for (auto& m : a) {
+    m.resize(Eigen::Index(3 * seg.fit_size()), Eigen::Index(cols.size()));
+    core::advise_huge_pages(m.data(), std::size_t(m.size()) * sizeof(double));
+  }
   constexpr std::size_t group = 4;  // 12 series: three full lanes of dsp::sosfiltfilt
   for (std::size_t j = 0; j < cols.size(); j += group) {
     const std::size_t g = std::min(group, cols.size() - j);
-    stack_columns_into(std::span<const tdi::Michelson>(cols.data() + j, g), f, seg, b, a, Eigen::Index(j));
+    for (std::size_t i = 0; i < how.size(); ++i)
+      stack_columns_into(std::span<const tdi::Michelson>(cols.data() + j, g), *how[i].filter, seg,
+                         how[i].basis, a[i], Eigen::Index(j));
     for (std::size_t k = j; k < j + g; ++k) cols[k] = tdi::Michelson{};
-    core::release_free_heap();  // else the freed outputs stay resident beside the growing matrix
+    core::release_free_heap();  // else the freed outputs stay resident beside the growing matrices
   }
   cols.clear();
   return a;
@@ -38,60 +51,67 @@ FitProblem assemble(const FitInputs& in) {
       throw InputError("inference: readout link " + std::string(name(m)) + " has " +
                        std::to_string(in.readout.link[m].size()) + " samples, the delays have " +
                        std::to_string(n));
-  // Three TDI passes, each followed by its filtering, so that at most two 3N × 24 matrices and
-  // one pass's TDI outputs coexist (peak memory): (1) the DWS columns band-passed into A, which
-  // is factorised in place; (2) the true-rate columns and the readout, projected and dropped;
-  // (3) the DWS columns again, low-passed for the subtraction residual. Each pass evaluates all
-  // its input sets in one call (each chain's weights once per pass).
+  // Two TDI passes, each followed by its filtering, so that at most three 3N × 24 matrices and
+  // one pass's TDI outputs coexist (peak memory): (1) the true-rate columns and the readout,
+  // band-passed and kept; (2) the DWS columns, band-passed into A (factorised in place, then
+  // projecting pass 1's) and low-passed for the subtraction residual, both from the same TDI
+  // outputs. Each pass evaluates all its input sets in one call (each chain's weights once per pass).
   const tdi::MichelsonTdi tdi(d, in.tdi_options);
   const Filter bp = band_pass(in.filter, d.fs);
+  std::optional<RegressorInputs> dws(std::in_place, *in.dws, d, in.tdi_options);
   Segment seg;
-  std::optional<LinearModel> model;
-  std::optional<RegressorInputs> truth;
-  if (in.truth) truth.emplace(*in.truth, d, in.tdi_options);
+  Eigen::VectorXd s;
+  std::optional<Eigen::MatrixXd> a_true;
   {
-    const RegressorInputs dws(*in.dws, d, in.tdi_options);
+    std::optional<RegressorInputs> truth;
+    if (in.truth) truth.emplace(*in.truth, d, in.tdi_options);
     // The valid range common to all 49 outputs: that of an empty set whose input valid range is
     // the intersection of theirs (the chains trim every input range the same way).
     tdi::LinkInputs probe;
     probe.valid = in.readout.valid;
     for (std::size_t k = 0; k < n_coeff; ++k) {
-      probe.valid = dsp::intersect(probe.valid, dws.valid(k));
+      probe.valid = dsp::intersect(probe.valid, dws->valid(k));
       if (truth) probe.valid = dsp::intersect(probe.valid, truth->valid(k));
     }
-    std::vector<tdi::Michelson> cols = tdi_columns(tdi, dws, {&probe, 1});
-    seg = plan_segment(in.filter, n, d.fs, in.t_start, common_valid({&cols.back(), 1}));
-    cols.pop_back();
-    model.emplace(stack_and_free(cols, bp, seg, in.basis));
-  }
-  core::release_free_heap();  // pass 1's freed TDI outputs, before pass 2 allocates its own
-  std::optional<double> sigma;
-  std::optional<ReadoutModel> rm;
-  {
     std::vector<tdi::LinkInputs> sets;
     if (truth)
       for (std::size_t k = 0; k < n_coeff; ++k) sets.push_back(truth->column(k));
     sets.push_back(in.readout);
+    sets.push_back(probe);
     std::vector<tdi::Michelson> cols = tdi.evaluate(sets);
     truth.reset();
-    const Eigen::VectorXd s = stack(cols.back(), bp, seg, in.basis);
+    seg = plan_segment(in.filter, n, d.fs, in.t_start, common_valid({&cols.back(), 1}));
     cols.pop_back();
-    if (in.truth) {  // S(C) = S_0 + A_true·C
-      sigma = sigma_inst(s);
-      rm.emplace(*model, s, stack_and_free(cols, bp, seg, in.basis));
-    } else {
-      rm.emplace(*model, s);
+    s = stack(cols.back(), bp, seg, in.basis);
+    cols.pop_back();
+    if (in.truth) {
+      const Stacking how[] = {{&bp, in.basis}};
+      a_true.emplace(std::move(stack_and_free(cols, how, seg).front()));
     }
   }
-  model->release_projection();  // every readout is projected: the Householder vectors can go
-  core::release_free_heap();    // pass 2's freed TDI outputs, before pass 3 allocates its own
+  core::release_free_heap();  // pass 1's freed TDI outputs, before pass 2 allocates its own
+  std::optional<LinearModel> model;
   std::optional<SubtractionResidual> res;
-  if (in.residual) {
-    const RegressorInputs dws(*in.dws, d, in.tdi_options);
-    std::vector<tdi::Michelson> cols = tdi_columns(tdi, dws);
+  {
+    std::vector<tdi::Michelson> cols = tdi_columns(tdi, *dws);
+    dws.reset();
     const Filter lp = low_pass(residual_lowpass_order, residual_lowpass_hz, d.fs, true);
-    res.emplace(stack_and_free(cols, lp, seg, Basis::xyz));  // always X, Y, Z
+    std::vector<Stacking> how = {{&bp, in.basis}};
+    if (in.residual) how.push_back({&lp, Basis::xyz});  // the residual is always in X, Y, Z
+    std::vector<Eigen::MatrixXd> a = stack_and_free(cols, how, seg);
+    model.emplace(std::move(a.front()));
+    if (in.residual) res.emplace(std::move(a.back()));
   }
+  std::optional<double> sigma;
+  std::optional<ReadoutModel> rm;
+  if (a_true) {  // S(C) = S_0 + A_true·C
+    sigma = sigma_inst(s);
+    rm.emplace(*model, s, std::move(*a_true));
+  } else {
+    rm.emplace(*model, s);
+  }
+  a_true.reset();
+  model->release_projection();  // every readout is projected: the Householder vectors can go
   return FitProblem{seg, std::move(*model), std::move(*rm), sigma, std::move(res)};
 }
 
