@@ -129,9 +129,10 @@ constexpr std::size_t lanes = 16;            // samples accumulated together in 
 
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpsabi"  // load4 is inlined: no v4 crosses an ABI boundary
-// y[kk] += f·g[kk]·Σ_j w[j·block + kk]·x[kk + j] for nb samples whose stencils start at x + kk.
+// y[kk] += f·g[kk]·Σ_j w[j·block + kk]·x[kk + j] for nb samples whose stencils start at x + kk
+// (assign: y[kk] = 0 + …, the same bits as adding into a zeroed y, without reading y).
 TTLSIM_LANE_KERNEL void kernel_contiguous(const double* w, std::size_t m, const double* x, const double* g,
-                                          double f, std::size_t nb, double* y) {
+                                          double f, bool assign, std::size_t nb, double* y) {
   std::size_t kk0 = 0;
   for (; kk0 + lanes <= nb; kk0 += lanes) {
     v4 a0 = {}, a1 = {}, a2 = {}, a3 = {};
@@ -146,13 +147,13 @@ TTLSIM_LANE_KERNEL void kernel_contiguous(const double* w, std::size_t m, const 
     const v4 acc[4] = {a0, a1, a2, a3};
     for (std::size_t r = 0; r < 4; ++r) {
       double* yr = y + kk0 + 4 * r;
-      store4(yr, load4(yr) + f * load4(g + kk0 + 4 * r) * acc[r]);
+      store4(yr, (assign ? v4{} : load4(yr)) + f * load4(g + kk0 + 4 * r) * acc[r]);
     }
   }
   for (; kk0 < nb; ++kk0) {
     double acc = 0.0;
     for (std::size_t j = 0; j < m; ++j) acc += w[j * block + kk0] * x[kk0 + j];
-    y[kk0] += f * g[kk0] * acc;
+    y[kk0] = (assign ? 0.0 : y[kk0]) + f * g[kk0] * acc;
   }
 }
 
@@ -161,8 +162,8 @@ TTLSIM_LANE_KERNEL void kernel_contiguous(const double* w, std::size_t m, const 
 // kernel_contiguous (vector lanes for the first 16·⌊nb/16⌋ samples, the scalar loop after them),
 // so the results are the same bits.
 TTLSIM_LANE_KERNEL void kernel_contiguous4(const double* w, std::size_t m, const double* const* x,
-                                           const double* g, const double* f, std::size_t nb,
-                                           double* const* y) {
+                                           const double* g, const double* f, const bool* assign,
+                                           std::size_t nb, double* const* y) {
   constexpr std::size_t t = 4, step = 8;
   const std::size_t vector_end = nb / lanes * lanes;
   std::size_t kk0 = 0;
@@ -178,26 +179,26 @@ TTLSIM_LANE_KERNEL void kernel_contiguous4(const double* w, std::size_t m, const
     for (std::size_t i = 0; i < t; ++i)
       for (std::size_t r = 0; r < 2; ++r) {
         double* yr = y[i] + kk0 + 4 * r;
-        store4(yr, load4(yr) + f[i] * load4(g + kk0 + 4 * r) * a[i][r]);
+        store4(yr, (assign[i] ? v4{} : load4(yr)) + f[i] * load4(g + kk0 + 4 * r) * a[i][r]);
       }
   }
   for (std::size_t i = 0; i < t; ++i)
     for (std::size_t kk = kk0; kk < nb; ++kk) {
       double acc = 0.0;
       for (std::size_t j = 0; j < m; ++j) acc += w[j * block + kk] * x[i][kk + j];
-      y[i][kk] += f[i] * g[kk] * acc;
+      y[i][kk] = (assign[i] ? 0.0 : y[i][kk]) + f[i] * g[kk] * acc;
     }
 }
 #pragma GCC diagnostic pop
 
 // The same for stencils starting at x + start[kk] (a block where the integer shift changes).
 void kernel_general(const double* w, std::size_t m, const double* x, const std::int64_t* start,
-                    const double* g, double f, std::size_t nb, double* y) {
+                    const double* g, double f, bool assign, std::size_t nb, double* y) {
   for (std::size_t kk = 0; kk < nb; ++kk) {
     const double* xs = x + start[kk];
     double acc = 0.0;
     for (std::size_t j = 0; j < m; ++j) acc += w[j * block + kk] * xs[j];
-    y[kk] += f * g[kk] * acc;
+    y[kk] = (assign ? 0.0 : y[kk]) + f * g[kk] * acc;
   }
 }
 
@@ -247,19 +248,21 @@ void accumulate_impl(std::size_t n, double fs, int order, bool constant, ShiftOf
         const double* x[4];
         double* y[4];
         double f[4];
+        bool assign[4];
         for (std::size_t q = 0; q < 4; ++q) {
           x[q] = targets[i + q].x + st[0];
           y[q] = targets[i + q].y + k0;
           f[q] = targets[i + q].factor;
+          assign[q] = targets[i + q].assign;
         }
-        kernel_contiguous4(w.data(), m, x, g, f, nb, y);
+        kernel_contiguous4(w.data(), m, x, g, f, assign, nb, y);
       }
     for (; i < targets.size(); ++i) {
       const ShiftTarget& t = targets[i];
       if (contiguous)
-        kernel_contiguous(w.data(), m, t.x + st[0], g, t.factor, nb, t.y + k0);
+        kernel_contiguous(w.data(), m, t.x + st[0], g, t.factor, t.assign, nb, t.y + k0);
       else
-        kernel_general(w.data(), m, t.x, st.data(), g, t.factor, nb, t.y + k0);
+        kernel_general(w.data(), m, t.x, st.data(), g, t.factor, t.assign, nb, t.y + k0);
     }
   }
 }

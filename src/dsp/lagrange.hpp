@@ -44,11 +44,13 @@ void lagrange_weights_transposed(int order, std::span<const double> mu, std::spa
                                  std::size_t stride);
 
 // One series to shift and accumulate: y[k] += factor·gain[k]·x(t_k + s_k); x and y point to
-// series of the shift's length.
+// series of the shift's length. With assign, y[k] = 0 + factor·gain[k]·x(t_k + s_k) (the bits of
+// adding into a zeroed y) on the accumulated range, where y is then not read (need not be set).
 struct ShiftTarget {
   const double* x;
   double* y;
   double factor;
+  bool assign = false;
 };
 
 // Index of the first stencil sample of output sample k for the shift s [s] at fs.

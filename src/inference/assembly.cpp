@@ -18,10 +18,11 @@ struct Stacking {
 };
 
 // The 3N × cols.size() stacked matrices of the filtered, cropped columns, one per stacking, filled
-// a few columns at a time and freeing each group's TDI outputs as it goes (returned to the system
-// at once: the matrices' fresh pages would otherwise come on top of them).
-std::vector<Eigen::MatrixXd> stack_and_free(std::vector<tdi::Michelson>& cols, std::span<const Stacking> how,
-                                            const Segment& seg) {
+// a few columns at a time. With free_outputs each group's TDI outputs are freed as it goes
+// (returned to the system at once: the matrices' fresh pages would otherwise come on top of
+// them); else they are kept for the next TDI pass to recycle.
+std::vector<Eigen::MatrixXd> stack_matrices(std::span<tdi::Michelson> cols, std::span<const Stacking> how,
+                                            const Segment& seg, bool free_outputs) {
   std::vector<Eigen::MatrixXd> a(how.size());
   for (auto& m : a) {
     m.resize(Eigen::Index(3 * seg.fit_size()), Eigen::Index(cols.size()));
@@ -33,10 +34,10 @@ std::vector<Eigen::MatrixXd> stack_and_free(std::vector<tdi::Michelson>& cols, s
     for (std::size_t i = 0; i < how.size(); ++i)
       stack_columns_into(std::span<const tdi::Michelson>(cols.data() + j, g), *how[i].filter, seg,
                          how[i].basis, a[i], Eigen::Index(j));
+    if (!free_outputs) continue;
     for (std::size_t k = j; k < j + g; ++k) cols[k] = tdi::Michelson{};
     core::release_free_heap();  // else the freed outputs stay resident beside the growing matrices
   }
-  cols.clear();
   return a;
 }
 
@@ -55,13 +56,15 @@ FitProblem assemble(const FitInputs& in) {
   // one pass's TDI outputs coexist (peak memory): (1) the true-rate columns and the readout,
   // band-passed and kept; (2) the DWS columns, band-passed into A (factorised in place, then
   // projecting pass 1's) and low-passed for the subtraction residual, both from the same TDI
-  // outputs. Each pass evaluates all its input sets in one call (each chain's weights once per pass).
+  // outputs. Each pass evaluates all its input sets in one call (each chain's weights once per
+  // pass); pass 2 writes into pass 1's output series (no fresh pages to fault in and zero).
   const tdi::MichelsonTdi tdi(d, in.tdi_options);
   const Filter bp = band_pass(in.filter, d.fs);
   std::optional<RegressorInputs> dws(std::in_place, *in.dws, d, in.tdi_options);
   Segment seg;
   Eigen::VectorXd s;
   std::optional<Eigen::MatrixXd> a_true;
+  std::vector<tdi::Michelson> cols;
   {
     std::optional<RegressorInputs> truth;
     if (in.truth) truth.emplace(*in.truth, d, in.tdi_options);
@@ -78,27 +81,26 @@ FitProblem assemble(const FitInputs& in) {
       for (std::size_t k = 0; k < n_coeff; ++k) sets.push_back(truth->column(k));
     sets.push_back(in.readout);
     sets.push_back(probe);
-    std::vector<tdi::Michelson> cols = tdi.evaluate(sets);
+    cols = tdi.evaluate(sets);
     truth.reset();
     seg = plan_segment(in.filter, n, d.fs, in.t_start, common_valid({&cols.back(), 1}));
-    cols.pop_back();
-    s = stack(cols.back(), bp, seg, in.basis);
-    cols.pop_back();
+    s = stack(cols[cols.size() - 2], bp, seg, in.basis);
     if (in.truth) {
       const Stacking how[] = {{&bp, in.basis}};
-      a_true.emplace(std::move(stack_and_free(cols, how, seg).front()));
+      a_true.emplace(std::move(stack_matrices(std::span(cols).first(n_coeff), how, seg, false).front()));
     }
   }
-  core::release_free_heap();  // pass 1's freed TDI outputs, before pass 2 allocates its own
+  core::release_free_heap();  // pass 1's freed true-rate inputs
   std::optional<LinearModel> model;
   std::optional<SubtractionResidual> res;
   {
-    std::vector<tdi::Michelson> cols = tdi_columns(tdi, *dws);
+    cols = tdi_columns(tdi, *dws, {}, std::move(cols));
     dws.reset();
     const Filter lp = low_pass(residual_lowpass_order, residual_lowpass_hz, d.fs, true);
     std::vector<Stacking> how = {{&bp, in.basis}};
     if (in.residual) how.push_back({&lp, Basis::xyz});  // the residual is always in X, Y, Z
-    std::vector<Eigen::MatrixXd> a = stack_and_free(cols, how, seg);
+    std::vector<Eigen::MatrixXd> a = stack_matrices(cols, how, seg, true);
+    cols.clear();
     model.emplace(std::move(a.front()));
     if (in.residual) res.emplace(std::move(a.back()));
   }

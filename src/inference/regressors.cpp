@@ -50,12 +50,13 @@ tdi::LinkInputs RegressorInputs::column(std::size_t k) const {
 }
 
 std::vector<tdi::Michelson> tdi_columns(const tdi::MichelsonTdi& tdi, const RegressorInputs& in,
-                                        std::span<const tdi::LinkInputs> extra) {
+                                        std::span<const tdi::LinkInputs> extra,
+                                        std::vector<tdi::Michelson> recycled) {
   std::vector<tdi::LinkInputs> sets;
   sets.reserve(n_coeff + extra.size());
   for (std::size_t k = 0; k < n_coeff; ++k) sets.push_back(in.column(k));
   sets.insert(sets.end(), extra.begin(), extra.end());
-  return tdi.evaluate(sets);
+  return tdi.evaluate(sets, std::move(recycled));
 }
 
 tdi::LinkSeries ttl_readout(const RegressorInputs& true_rates, const Coefficients& c) {

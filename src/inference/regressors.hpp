@@ -55,8 +55,10 @@ class RegressorInputs {
 
 // X, Y, Z of the 24 columns followed by those of `extra` (e.g. the readout), all in ONE
 // evaluate() call so every chain's Lagrange weights are computed once. Result size 24 + extra.
+// The series of `recycled` (an earlier evaluation's outputs) are reused for the outputs.
 std::vector<tdi::Michelson> tdi_columns(const tdi::MichelsonTdi& tdi, const RegressorInputs& in,
-                                        std::span<const tdi::LinkInputs> extra = {});
+                                        std::span<const tdi::LinkInputs> extra = {},
+                                        std::vector<tdi::Michelson> recycled = {});
 
 // Per-link TTL readout term S_TTL^ij [Hz] for coefficients c from the given (true) rates.
 tdi::LinkSeries ttl_readout(const RegressorInputs& true_rates, const Coefficients& c);

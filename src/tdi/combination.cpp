@@ -73,6 +73,7 @@ struct PreparedCombination::Walk {
   std::vector<Evaluated>& res;
   std::vector<std::vector<double>> series;  // shift and Doppler factor of each depth's chain
   std::vector<dsp::ShiftTarget> tasks;
+  std::vector<std::vector<char>> written;  // [set][output]: a term has been assigned
 };
 
 dsp::ValidRange PreparedCombination::term_valid(const double* shift, dsp::ValidRange chain_valid,
@@ -88,7 +89,9 @@ dsp::ValidRange PreparedCombination::term_valid(const double* shift, dsp::ValidR
 }
 
 // One term chain (shift null: the identity) on every input set: the sets' valid ranges shrink to
-// its stencils, and its terms are accumulated into the outputs.
+// its stencils, and its terms are accumulated into the outputs. An output's first term is
+// assigned (0 + term: the bits of adding into zeros) and zeroes the samples outside its range, so
+// the outputs are never zero-filled first.
 void PreparedCombination::apply(Walk& w, const Node& node, const double* shift, const double* doppler,
                                 dsp::ValidRange valid) const {
   for (std::size_t s = 0; s < w.sets.size(); ++s)
@@ -96,14 +99,24 @@ void PreparedCombination::apply(Walk& w, const Node& node, const double* shift, 
   w.tasks.clear();
   for (std::size_t s = 0; s < w.sets.size(); ++s)
     for (const Use& u : node.uses)
-      if (!w.sets[s].series[u.input].empty())
-        w.tasks.push_back({w.sets[s].series[u.input].data(), w.res[s].out[u.output].data(), u.factor});
+      if (!w.sets[s].series[u.input].empty()) {
+        char& written = w.written[s][u.output];
+        w.tasks.push_back(
+            {w.sets[s].series[u.input].data(), w.res[s].out[u.output].data(), u.factor, !written});
+        written = 1;
+      }
   if (w.tasks.empty()) return;
   if (!shift) {
     for (const auto& t : w.tasks)
-      for (std::size_t k = 0; k < n_; ++k) t.y[k] += t.factor * t.x[k];
+      for (std::size_t k = 0; k < n_; ++k) t.y[k] = (t.assign ? 0.0 : t.y[k]) + t.factor * t.x[k];
     return;
   }
+  const dsp::ValidRange inside = dsp::intersect(valid, {0, n_});
+  for (const auto& t : w.tasks)
+    if (t.assign) {
+      std::fill(t.y, t.y + inside.first, 0.0);
+      std::fill(t.y + std::max(inside.first, inside.last), t.y + n_, 0.0);
+    }
   dsp::accumulate_shifted(std::span<const double>(shift, n_), fs_, order_, w.tasks,
                           std::span<const double>(doppler, n_), valid);
 }
@@ -127,6 +140,11 @@ void PreparedCombination::visit(Walk& w, const Node& node, std::size_t depth, st
 }
 
 std::vector<Evaluated> PreparedCombination::evaluate(std::span<const InputSet> sets) const {
+  return evaluate(sets, {});
+}
+
+std::vector<Evaluated> PreparedCombination::evaluate(std::span<const InputSet> sets,
+                                                     std::vector<std::vector<double>> recycled) const {
   std::vector<Evaluated> res(sets.size());
   for (std::size_t s = 0; s < sets.size(); ++s) {
     const InputSet& set = sets[s];
@@ -141,20 +159,38 @@ std::vector<Evaluated> PreparedCombination::evaluate(std::span<const InputSet> s
                                     " samples, delays have " + std::to_string(n_));
     res[s].out.resize(outputs_.size());
     for (auto& y : res[s].out) {
-      y.reserve(n_);
-      core::advise_huge_pages(y.data(), n_ * sizeof(double));
-      y.assign(n_, 0.0);
+      if (!recycled.empty()) {
+        y = std::move(recycled.back());
+        recycled.pop_back();
+      }
+      if (y.size() != n_) {
+        y.clear();
+        y.reserve(n_);
+        core::advise_huge_pages(y.data(), n_ * sizeof(double));
+        y.resize(n_);
+      }
     }
     res[s].valid = dsp::intersect(set.valid, {0, n_});
   }
-  Walk w{sets, res, std::vector<std::vector<double>>(2 * depth_), {}};
+  recycled.clear();
+  Walk w{sets,
+         res,
+         std::vector<std::vector<double>>(2 * depth_),
+         {},
+         std::vector<std::vector<char>>(sets.size(), std::vector<char>(outputs_.size(), 0))};
   if (!root_.uses.empty()) apply(w, root_, nullptr, nullptr, {0, n_});
   visit(w, root_, 0, {}, {}, {0, n_});
   w.series.clear();
-  for (auto& r : res)
-    for (auto& y : r.out) {
-      std::fill(y.begin(), y.begin() + static_cast<std::ptrdiff_t>(std::min(r.valid.first, n_)), 0.0);
-      std::fill(y.begin() + static_cast<std::ptrdiff_t>(std::max(r.valid.first, r.valid.last)), y.end(), 0.0);
+  for (std::size_t s = 0; s < res.size(); ++s)
+    for (std::size_t o = 0; o < outputs_.size(); ++o) {
+      std::vector<double>& y = res[s].out[o];
+      const dsp::ValidRange v = res[s].valid;
+      if (!w.written[s][o]) {  // no term reached this output: identically zero
+        std::fill(y.begin(), y.end(), 0.0);
+        continue;
+      }
+      std::fill(y.begin(), y.begin() + static_cast<std::ptrdiff_t>(std::min(v.first, n_)), 0.0);
+      std::fill(y.begin() + static_cast<std::ptrdiff_t>(std::max(v.first, v.last)), y.end(), 0.0);
     }
   return res;
 }

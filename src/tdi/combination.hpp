@@ -67,6 +67,10 @@ class PreparedCombination {
   const std::vector<Combination>& outputs() const { return outputs_; }
 
   std::vector<Evaluated> evaluate(std::span<const InputSet> sets) const;
+  // The same with the outputs built from the series of `recycled` (e.g. a previous call's, which
+  // are consumed): series of the right length are overwritten, not zero-filled and faulted in anew.
+  std::vector<Evaluated> evaluate(std::span<const InputSet> sets,
+                                  std::vector<std::vector<double>> recycled) const;
   Evaluated evaluate(const InputSet& set) const;
 
  private:

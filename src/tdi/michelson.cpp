@@ -65,13 +65,19 @@ std::vector<Combination> xyz() {
 
 MichelsonTdi::MichelsonTdi(const Delays& d, const Options& opt) : xyz_(xyz(), d, opt) {}
 
-std::vector<Michelson> MichelsonTdi::evaluate(std::span<const LinkInputs> etas) const {
+std::vector<Michelson> MichelsonTdi::evaluate(std::span<const LinkInputs> etas,
+                                              std::vector<Michelson> recycled) const {
   std::vector<InputSet> sets(etas.size());
   for (std::size_t s = 0; s < etas.size(); ++s) {
     sets[s].series.assign(etas[s].link.begin(), etas[s].link.end());
     sets[s].valid = etas[s].valid;
   }
-  auto r = xyz_.evaluate(sets);
+  std::vector<std::vector<double>> pool;
+  for (Michelson& m : recycled)
+    for (std::vector<double>* v : {&m.x, &m.y, &m.z})
+      if (!v->empty()) pool.push_back(std::move(*v));
+  recycled.clear();
+  auto r = xyz_.evaluate(sets, std::move(pool));
   std::vector<Michelson> out(r.size());
   for (std::size_t s = 0; s < r.size(); ++s)
     out[s] = {std::move(r[s].out[0]), std::move(r[s].out[1]), std::move(r[s].out[2]), r[s].valid.first,

@@ -50,7 +50,9 @@ class MichelsonTdi {
   explicit MichelsonTdi(const Delays& d, const Options& opt = {});
   explicit MichelsonTdi(const Delays&&, const Options& = {}) = delete;
   Michelson operator()(const LinkInputs& eta) const;
-  std::vector<Michelson> evaluate(std::span<const LinkInputs> etas) const;
+  // recycled: outputs of an earlier call whose series are reused (PreparedCombination::evaluate).
+  std::vector<Michelson> evaluate(std::span<const LinkInputs> etas,
+                                  std::vector<Michelson> recycled = {}) const;
   const PreparedCombination& prepared() const { return xyz_; }
 
  private:

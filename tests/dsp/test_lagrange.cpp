@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <vector>
@@ -135,7 +137,8 @@ TEST(Lagrange, ValidRangeAndZerosOutside) {
 }
 
 // accumulate_shifted on many targets at once (the kernel takes four at a time, sharing the weight
-// loads) against one target per call: every sample the same bits; and against a scalar sum
+// loads) against one target per call, and assigned targets (some mixed with accumulating ones)
+// against accumulation into zeros: every sample the same bits; and against a scalar sum
 // written from the public weights (to rounding: the compiler may contract the kernels' scalar
 // tails into fused multiply-adds). A time-varying shift whose integer part changes (blocks of both
 // kernels), block lengths with every tail length, and a gain series.
@@ -165,7 +168,21 @@ TEST(Lagrange, ManyTargetsAreOneAtATimeBitForBit) {
       accumulate_shifted(s, fs, order, std::span<const ShiftTarget>(&single, 1), gain, range);
     }
     accumulate_shifted(s, fs, order, targets, gain, range);
+    // Assigned targets: the bits of accumulating into zeros, whatever y held (NaN here).
+    std::vector<std::vector<double>> zero(n_targets, std::vector<double>(n, 0.0)),
+        assigned(n_targets, std::vector<double>(n, std::numeric_limits<double>::quiet_NaN()));
+    std::vector<ShiftTarget> into_zero, assigning;
+    for (std::size_t i = 0; i < n_targets; ++i) {
+      into_zero.push_back({x[i].data(), zero[i].data(), factor(i)});
+      assigning.push_back({x[i].data(), assigned[i].data(), factor(i), i % 2 == 0});
+      if (i % 2 == 1) std::fill(assigned[i].begin(), assigned[i].end(), 0.0);  // mixed with adds
+    }
+    accumulate_shifted(s, fs, order, into_zero, gain, range);
+    accumulate_shifted(s, fs, order, assigning, gain, range);
     std::size_t differ = 0;
+    for (std::size_t i = 0; i < n_targets; ++i)
+      differ += std::memcmp(zero[i].data() + range.first, assigned[i].data() + range.first,
+                            range.size() * sizeof(double)) != 0;
     double worst = 0.0;
     for (std::size_t i = 0; i < n_targets; ++i)
       for (std::size_t k = range.first; k < range.last; ++k) {

@@ -2,10 +2,13 @@
 // the Doppler-delay chains against closed-form time-varying delays.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstring>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -221,6 +224,51 @@ TEST(Michelson, LinearAndBatchIndependent) {
     scale = std::max(scale, std::abs(batch[0].x[k]));
   }
   EXPECT_LE(worst, 1e-12 * scale);
+}
+
+// Outputs written into recycled series (filled with NaN here, plus one of the wrong length) have
+// the bits of fresh, zero-initialised ones: every output's first term is assigned, samples outside
+// the valid range and outputs no term reaches (an empty set, a link that Y does not read) are zero.
+TEST(Michelson, RecycledOutputsAreFreshOnesBitForBit) {
+  const std::size_t n = 3000;
+  Delays d;
+  d.fs = 4.0;
+  for (Mosa m : all_mosas) {
+    d.tau_dot[m].assign(n, 2e-8 * (1.0 + static_cast<double>(index(m))));
+    d.tau[m].resize(n);
+    for (std::size_t k = 0; k < n; ++k)
+      d.tau[m][k] =
+          8.3 + 0.02 * static_cast<double>(index(m)) + d.tau_dot[m][k] * static_cast<double>(k) / 4.0;
+  }
+  const MichelsonTdi tdi(d);
+  std::mt19937_64 gen(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  PerMosa<std::vector<double>> eta;
+  std::vector<LinkInputs> sets(3);
+  for (Mosa m : all_mosas) {
+    eta[m].resize(n);
+    for (auto& v : eta[m]) v = u(gen);
+    sets[0].link[m] = eta[m];
+  }
+  sets[1].link[Mosa::m31] = eta[Mosa::m31];  // reaches X and Z only
+  const auto fresh = tdi.evaluate(sets);
+  std::vector<Michelson> old = fresh;
+  for (Michelson& m : old)
+    for (auto* v : {&m.x, &m.y, &m.z}) v->assign(n, std::numeric_limits<double>::quiet_NaN());
+  old[1].y.resize(n / 2);
+  const auto again = tdi.evaluate(sets, std::move(old));
+  const auto same_bits = [](const std::vector<double>& a, const std::vector<double>& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+  };
+  for (std::size_t s = 0; s < sets.size(); ++s) {
+    EXPECT_TRUE(same_bits(again[s].x, fresh[s].x)) << "set " << s;
+    EXPECT_TRUE(same_bits(again[s].y, fresh[s].y)) << "set " << s;
+    EXPECT_TRUE(same_bits(again[s].z, fresh[s].z)) << "set " << s;
+    EXPECT_EQ(again[s].first_valid, fresh[s].first_valid);
+  }
+  EXPECT_TRUE(std::all_of(again[1].y.begin(), again[1].y.end(), [](double v) { return v == 0.0; }));
+  EXPECT_TRUE(std::all_of(again[2].x.begin(), again[2].x.end(), [](double v) { return v == 0.0; }));
+  EXPECT_NE(again[1].x[n / 2], 0.0);
 }
 
 }  // namespace
