@@ -3,7 +3,6 @@
 // the time-series layout (docs/timeseries-layout.md) — the input `ttlsim tdi` needs.
 #include <spdlog/spdlog.h>
 
-#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -13,6 +12,7 @@
 #include "core/constants.hpp"
 #include "core/error.hpp"
 #include "core/parameters.hpp"
+#include "core/stopwatch.hpp"
 #include "instrument/beatnote_simulator.hpp"
 #include "io/timeseries.hpp"
 #include "orbits/orbits_factory.hpp"
@@ -85,10 +85,10 @@ void run(const InstrumentArgs& a) {
   const auto orbits = orbits::make_orbits(orbits_config(a), grid.t0, grid.t_end());
   spdlog::info("instrument: {} s at {} Hz on {}, noise key ({}, {})", a.duration, grid.fs(),
                orbits->description(), a.campaign_seed, a.seed);
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = SteadyClock::now();
   const instrument::InstrumentOutput out =
       instrument::simulate_instrument(*orbits, grid, NoiseKey{a.campaign_seed, a.seed}, cfg);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = seconds_since(start);
   spdlog::info("instrument: {} output samples at {} Hz in {:.2f} s", out.grid.size, out.grid.fs(), seconds);
 
   io::File f = io::File::create(a.out);

@@ -5,7 +5,6 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -17,6 +16,7 @@
 #include "app/commands.hpp"
 #include "campaign/single_task.hpp"
 #include "campaign/task_pipeline.hpp"
+#include "core/stopwatch.hpp"
 #include "io/hdf5_file.hpp"
 #include "pipeline/analyse.hpp"
 #include "pipeline/lisa_pipeline.hpp"
@@ -41,7 +41,7 @@ class ProgressReport {
  public:
   ProgressReport() : tty_(isatty(STDERR_FILENO) != 0), start_(Clock::now()) {}
   void operator()(double fraction, double duration) {
-    const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+    const double elapsed = seconds_since(start_);
     const double rate = fraction * duration / std::max(elapsed, 1e-9);  // simulated s per wall s
     const double eta = fraction > 0 ? elapsed * (1 - fraction) / fraction : 0.0;
     if (tty_) {
@@ -54,7 +54,7 @@ class ProgressReport {
   }
 
  private:
-  using Clock = std::chrono::steady_clock;
+  using Clock = SteadyClock;
   bool tty_;
   Clock::time_point start_;
   double next_ = 0.1;
@@ -112,10 +112,9 @@ void run(const RunArgs& a) {
   pipeline::SimulationData data = pipeline::simulate(sim_cfg, pipeline::generator_key(task.sim.noise_key), {},
                                                      [&](double f) { progress(f, sim_cfg.duration); });
   std::vector<std::pair<std::string, double>> timing = data.timing;
-  const auto t_prep = std::chrono::steady_clock::now();
+  const auto t_prep = SteadyClock::now();
   const pipeline::PreparedSimulation prepared(std::move(data));
-  timing.emplace_back("tdi inputs",
-                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_prep).count());
+  timing.emplace_back("tdi inputs", seconds_since(t_prep));
   const pipeline::TaskResult r = pipeline::analyse(prepared, req);
   timing.insert(timing.end(), r.timing.begin(), r.timing.end());
   for (const pipeline::EstimatorResult& e : r.estimators)

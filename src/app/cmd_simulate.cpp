@@ -7,7 +7,6 @@
 //   /spectra/<same name>/f, asd Welch (Nuttall4, N_avg = spectra_navg) [Hz], [units/√Hz]
 #include <spdlog/spdlog.h>
 
-#include <chrono>
 #include <cmath>
 #include <memory>
 #include <set>
@@ -21,6 +20,7 @@
 #include "core/constants.hpp"
 #include "core/error.hpp"
 #include "core/parameters.hpp"
+#include "core/stopwatch.hpp"
 #include "dsp/welch.hpp"
 #include "instrument/beatnote_simulator.hpp"
 #include "io/timeseries.hpp"
@@ -55,9 +55,9 @@ void run(const SimulateArgs& a) {
   spdlog::info("simulate: {} s at {} Hz on {}, DWS readout {:.3g}/{:.3g} rad/√Hz, noise {}, key ({}, {})",
                sc.duration, grid.fs(), orbits->description(), cfg.params.sensing.dws_eta,
                cfg.params.sensing.dws_phi, sc.noise ? "on" : "off", a.campaign_seed, a.seed);
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = SteadyClock::now();
   const closedloop::SimProducts p = closedloop::simulate_constellation(*orbits, grid, cfg);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = seconds_since(start);
   spdlog::info("simulate: {} outputs at {} Hz in {:.2f} s", p.grid.size, p.grid.fs(), seconds);
 
   io::File f = io::File::create(a.out);

@@ -1,20 +1,16 @@
 #include "campaign/execute.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <exception>
 #include <memory>
 
 #include "campaign/bulk_store.hpp"
 #include "campaign/provenance.hpp"
+#include "core/stopwatch.hpp"
 
 namespace ttlsim::campaign {
 
 namespace {
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 template <std::size_t N>
 bool all_finite(const std::array<double, N>& xs) {
   for (double x : xs)
@@ -53,7 +49,7 @@ std::vector<TaskRecord> execute_unit(const Plan& plan, const WorkUnit& unit,
   double t_sim = 0;
   for (int attempt = 1; attempt <= 1 + options.retries && !sim; ++attempt) {
     sim_attempts = attempt;
-    const auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = SteadyClock::now();
     try {
       sim = pipeline.simulate(plan.sim_spec(unit, attempt), pipeline::Deadline(options.time_budget));
     } catch (const std::exception& e) {
@@ -76,7 +72,7 @@ std::vector<TaskRecord> execute_unit(const Plan& plan, const WorkUnit& unit,
     for (int attempt = 1; attempt <= 1 + options.retries; ++attempt) {
       // Tries of this task: the simulate() retries it waited for plus its analyse() tries.
       r.attempts = sim_attempts - 1 + attempt;
-      const auto t0 = std::chrono::steady_clock::now();
+      const auto t0 = SteadyClock::now();
       try {
         const pipeline::AnalysisSpec spec = plan.analysis_spec(plan.tasks[id], attempt);
         pipeline::TaskResult result = pipeline.analyse(*sim, spec, pipeline::Deadline(options.time_budget));
