@@ -7,21 +7,31 @@
 
 namespace ttlsim::tdi {
 
-std::size_t Delays::size() const {
-  if (!(fs > 0.0) || !std::isfinite(fs)) throw std::invalid_argument("Delays: fs must be a positive number");
-  const std::size_t n = tau[Mosa::m12].size();
-  for (Mosa m : all_mosas) {
-    for (const auto* series : {&tau[m], &tau_dot[m]}) {
+namespace {
+// The delays' length, checking only that all twelve series have it: Delays::size() also scans
+// every value for finiteness, too slow to repeat for each chain (PreparedCombination and
+// RegressorInputs call it once).
+std::size_t length(const Delays& d) {
+  const std::size_t n = d.tau[Mosa::m12].size();
+  for (Mosa m : all_mosas)
+    for (const auto* series : {&d.tau[m], &d.tau_dot[m]})
       if (series->size() != n)
         throw std::invalid_argument("Delays: link " + std::string(name(m)) + " has " +
                                     std::to_string(series->size()) + " samples, link 12 has " +
                                     std::to_string(n));
+  return n;
+}
+}  // namespace
+
+std::size_t Delays::size() const {
+  if (!(fs > 0.0) || !std::isfinite(fs)) throw std::invalid_argument("Delays: fs must be a positive number");
+  const std::size_t n = length(*this);
+  for (Mosa m : all_mosas)
+    for (const auto* series : {&tau[m], &tau_dot[m]})
       for (double v : *series)
         if (!std::isfinite(v))
           throw std::invalid_argument("Delays: non-finite delay or delay rate on link " +
                                       std::string(name(m)));
-    }
-  }
   return n;
 }
 
@@ -67,7 +77,7 @@ void hold_edges(std::span<double> v, dsp::ValidRange r) {
 
 dsp::ValidRange first_link_into(const Delays& d, Mosa link, std::span<double> shift,
                                 std::span<double> doppler, const Options& opt) {
-  const std::size_t n = d.size();
+  const std::size_t n = length(d);
   if (shift.size() != n || doppler.size() != n)
     throw std::invalid_argument("first_link_into: output series do not match the delays");
   // The outermost delay is read at t itself: no interpolation.
@@ -108,7 +118,7 @@ ChainShift extend(const Delays& d, const ChainShift& c, Mosa link, const Options
 }
 
 ChainShift chain_shift(const Delays& d, const Chain& c, const Options& opt) {
-  const std::size_t n = d.size();
+  const std::size_t n = length(d);
   ChainShift s{std::vector<double>(n, 0.0), std::vector<double>(n, 1.0), {0, n}};
   for (std::size_t p = 0; p < c.size(); ++p) {
     if (p == 0)

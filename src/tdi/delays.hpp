@@ -48,8 +48,9 @@ Chain chain(std::string_view indices);
 std::string chain_name(const Chain& c);
 
 // Total shift s_k = s_M(t_k) [s] and Doppler factor of a chain at every sample, with the samples
-// where every interpolated delay had a full stencil. Outside `valid` the shift holds the nearest
-// valid value (so it stays smooth) and the values must not be used.
+// where every interpolated delay had a full stencil. The functions below check the delays'
+// lengths only, not their finiteness (Delays::size(), once per set of delays). Outside `valid` the shift
+// holds the nearest valid value (so it stays smooth) and the values must not be used.
 struct ChainShift {
   std::vector<double> shift;
   std::vector<double> doppler;
