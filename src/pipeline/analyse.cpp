@@ -2,20 +2,17 @@
 
 #include <spdlog/fmt/fmt.h>
 
-#include <chrono>
 #include <cmath>
 
 #include "core/error.hpp"
 #include "core/page_advice.hpp"
+#include "core/stopwatch.hpp"
 #include "inference/diagnostics.hpp"
 #include "pipeline/bulk.hpp"
 
 namespace ttlsim::pipeline {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 const std::vector<double>& channel(const closedloop::SimProducts& p, const std::string& name) {
   return p[name];
@@ -124,12 +121,12 @@ const PreparedFit& PreparedSimulation::fit(const AnalysisConfig& a) const {
 TaskResult analyse(const PreparedSimulation& sim, const AnalysisRequest& req, const Deadline& deadline) {
   const AnalysisConfig& a = req.config;
   TaskResult r;
-  const auto t_fit = Clock::now();
+  const auto t_fit = SteadyClock::now();
   const PreparedFit& pf = sim.fit(a);
-  r.timing.emplace_back("assemble", since(t_fit));
+  r.timing.emplace_back("assemble", seconds_since(t_fit));
   deadline.check("analyse");
 
-  const auto t_solve = Clock::now();
+  const auto t_solve = SteadyClock::now();
   const inference::Coefficients c_true = true_coefficients(a, req.campaign_seed, req.seed_index);
   std::copy(c_true.begin(), c_true.end(), r.c_true.begin());
   const inference::LinearModel& model = pf.problem.model;
@@ -183,12 +180,12 @@ TaskResult analyse(const PreparedSimulation& sim, const AnalysisRequest& req, co
     r.subtraction_rms = res.rms;
     r.subtraction_max = res.max;
   }
-  r.timing.emplace_back("solve", since(t_solve));
+  r.timing.emplace_back("solve", seconds_since(t_solve));
 
   if (req.want_spectra || req.want_timeseries) {
-    const auto t_bulk = Clock::now();
+    const auto t_bulk = SteadyClock::now();
     add_bulk(sim, pf, req, r);
-    r.timing.emplace_back("bulk", since(t_bulk));
+    r.timing.emplace_back("bulk", seconds_since(t_bulk));
   }
   return r;
 }

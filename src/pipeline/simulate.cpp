@@ -1,6 +1,5 @@
 #include "pipeline/simulate.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <tuple>
@@ -11,14 +10,12 @@
 #include "core/constants.hpp"
 #include "core/error.hpp"
 #include "core/parameters.hpp"
+#include "core/stopwatch.hpp"
 #include "orbits/orbits_factory.hpp"
 
 namespace ttlsim::pipeline {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 constexpr const char* esa_files[3] = {"trajectory_out_mida-20deg_cw_sg-2nmss_may_launch_lisa1.oem",
                                       "trajectory_out_mida-20deg_cw_sg-2nmss_may_launch_lisa2.oem",
@@ -114,7 +111,7 @@ SimulationData simulate(const SimConfig& cfg, NoiseKey key, const Deadline& dead
                         const Progress& progress, const inference::Coefficients* baked) {
   SimulationData out;
   out.config = cfg;
-  const auto t_setup = Clock::now();
+  const auto t_setup = SteadyClock::now();
   const std::filesystem::path params_file = cfg.params.empty() ? default_parameter_path() : cfg.params;
 
   closedloop::ConstellationConfig cc;
@@ -144,7 +141,7 @@ SimulationData simulate(const SimConfig& cfg, NoiseKey key, const Deadline& dead
 
   closedloop::Constellation loop(*orbits, grid, cc);
   instrument::BeatnoteSimulator ifo(*orbits, grid, key, ic);
-  out.timing.emplace_back("setup", since(t_setup));
+  out.timing.emplace_back("setup", seconds_since(t_setup));
 
   BakedTtl ttl;
   const closedloop::BlockSink sink = [&](const closedloop::PhysicsBlock& b) {
@@ -164,14 +161,14 @@ SimulationData simulate(const SimConfig& cfg, NoiseKey key, const Deadline& dead
     ifo.push(b.size, slots);
   };
 
-  const auto t_run = Clock::now();
+  const auto t_run = SteadyClock::now();
   const std::size_t chunk = static_cast<std::size_t>(600.0 * constants::fs_physics);
   while (loop.position() < grid.size) {
     loop.advance(chunk, sink);
     deadline.check("simulate");
     if (progress) progress(static_cast<double>(loop.position()) / static_cast<double>(grid.size));
   }
-  out.timing.emplace_back("closed loop + instrument", since(t_run));
+  out.timing.emplace_back("closed loop + instrument", seconds_since(t_run));
   out.loop = loop.finish();
   out.ifo = ifo.finish();
   if (out.loop.grid.size != out.ifo.grid.size || out.loop.grid.t0 != out.ifo.grid.t0 ||
