@@ -21,15 +21,16 @@ double duration_of(const Scenario& s) {
   return it == s.end() ? 86400.0 : std::get<double>(it->second);
 }
 
-// Measured on this machine (docs/performance.md, "Whole task, session 4": `ttlsim run` on the
-// nominal scenario, ESA orbits, CPU seconds at load ≈ 1), per simulated day on one core: closed loop +
-// instrument + TDI inputs 14.5 s; assemble + solve 8.5 s; peak RSS 0.914 GB for one day, 1.818 GB
-// for two (linear in duration), 1.049 GB for one day with the bulk spectra: 1.1 GB per day covers both.
-// One more coefficient set on an assembled fit: 0.020 s; the bulk spectra (123 Welch ASDs) 4.7 s.
+// Measured on this machine (docs/performance.md, "Whole task at the end of session 5": `ttlsim run`
+// on the nominal scenario, ESA orbits, CPU seconds on a quiet machine), per simulated day on one
+// core: closed loop + instrument + TDI inputs 14.5 s; assemble + solve 6.3 s; peak RSS 1.06 GB for
+// one day (bulk spectra included: 1.06 GB; two days 1.818 GB in session 4, linear in duration):
+// 1.1 GB per day covers both. One more coefficient set on an assembled fit: 0.020 s; the bulk spectra
+// (123 Welch ASDs) 4.4 s.
 constexpr double simulate_seconds_per_day = 14.5;
-constexpr double assemble_seconds_per_day = 8.5;
+constexpr double assemble_seconds_per_day = 6.3;
 constexpr double coefficient_set_seconds_per_day = 0.02;
-constexpr double spectra_seconds_per_day = 4.7;
+constexpr double spectra_seconds_per_day = 4.4;
 constexpr double bytes_per_day = 1.1e9;
 
 // What PreparedSimulation caches a fit by (filter, window, basis): variants that agree on it share
