@@ -33,6 +33,20 @@ Delays constant_delays(const PerMosa<double>& tau, std::size_t n) {
   return d;
 }
 
+// Arms drifting linearly: τ_m(t) = τ0 + step·m + rate·(1 + m)·t, m the link index.
+Delays drifting_delays(std::size_t n, double tau0, double step, double rate) {
+  Delays d;
+  d.fs = fs;
+  for (Mosa m : all_mosas) {
+    const double i = static_cast<double>(index(m));
+    d.tau_dot[m].assign(n, rate * (1.0 + i));
+    d.tau[m].resize(n);
+    for (std::size_t k = 0; k < n; ++k)
+      d.tau[m][k] = tau0 + step * i + d.tau_dot[m][k] * static_cast<double>(k) / fs;
+  }
+  return d;
+}
+
 using testing::michelson_response;
 
 double transfer_error(const PerMosa<double>& tau, double f) {
@@ -189,15 +203,7 @@ namespace {
 // regressors rely on both).
 TEST(Michelson, LinearAndBatchIndependent) {
   const std::size_t n = 3000;
-  Delays d;
-  d.fs = 4.0;
-  for (Mosa m : all_mosas) {
-    d.tau[m].resize(n);
-    d.tau_dot[m].assign(n, 1e-8 * (1.0 + static_cast<double>(index(m))));
-    for (std::size_t k = 0; k < n; ++k)
-      d.tau[m][k] =
-          8.2 + 0.03 * static_cast<double>(index(m)) + d.tau_dot[m][k] * static_cast<double>(k) / 4.0;
-  }
+  const Delays d = drifting_delays(n, 8.2, 0.03, 1e-8);
   const MichelsonTdi tdi(d);
   std::mt19937_64 gen(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -231,15 +237,7 @@ TEST(Michelson, LinearAndBatchIndependent) {
 // the valid range and outputs no term reaches (an empty set, a link that Y does not read) are zero.
 TEST(Michelson, RecycledOutputsAreFreshOnesBitForBit) {
   const std::size_t n = 3000;
-  Delays d;
-  d.fs = 4.0;
-  for (Mosa m : all_mosas) {
-    d.tau_dot[m].assign(n, 2e-8 * (1.0 + static_cast<double>(index(m))));
-    d.tau[m].resize(n);
-    for (std::size_t k = 0; k < n; ++k)
-      d.tau[m][k] =
-          8.3 + 0.02 * static_cast<double>(index(m)) + d.tau_dot[m][k] * static_cast<double>(k) / 4.0;
-  }
+  const Delays d = drifting_delays(n, 8.3, 0.02, 2e-8);
   const MichelsonTdi tdi(d);
   std::mt19937_64 gen(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
