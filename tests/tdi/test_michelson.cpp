@@ -33,6 +33,18 @@ Delays constant_delays(const PerMosa<double>& tau, std::size_t n) {
   return d;
 }
 
+// Six independent uniform [−1, 1) series of n samples, link by link from one generator.
+PerMosa<std::vector<double>> random_links(std::size_t n, unsigned seed) {
+  std::mt19937_64 gen(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  PerMosa<std::vector<double>> eta;
+  for (Mosa m : all_mosas) {
+    eta[m].resize(n);
+    for (auto& v : eta[m]) v = u(gen);
+  }
+  return eta;
+}
+
 // Arms drifting linearly: τ_m(t) = τ0 + step·m + rate·(1 + m)·t, m the link index.
 Delays drifting_delays(std::size_t n, double tau0, double step, double rate) {
   Delays d;
@@ -125,15 +137,9 @@ TEST(Michelson, AetIsOrthogonal) {
   for (Mosa m : all_mosas) tau[m] = 8.2 + 0.05 * static_cast<double>(index(m));
   const Delays delays = constant_delays(tau, n);
   const MichelsonTdi tdi(delays);
-  std::mt19937_64 gen(7);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  PerMosa<std::vector<double>> eta;
+  const PerMosa<std::vector<double>> eta = random_links(n, 7);
   LinkInputs in;
-  for (Mosa m : all_mosas) {
-    eta[m].resize(n);
-    for (auto& v : eta[m]) v = u(gen);
-    in.link[m] = eta[m];
-  }
+  for (Mosa m : all_mosas) in.link[m] = eta[m];
   const Michelson m = tdi(in);
   const Orthogonal o = aet(m);
   EXPECT_EQ(o.first_valid, m.first_valid);
@@ -205,13 +211,9 @@ TEST(Michelson, LinearAndBatchIndependent) {
   const std::size_t n = 3000;
   const Delays d = drifting_delays(n, 8.2, 0.03, 1e-8);
   const MichelsonTdi tdi(d);
-  std::mt19937_64 gen(11);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  PerMosa<std::vector<double>> eta;
+  const PerMosa<std::vector<double>> eta = random_links(n, 11);
   std::vector<LinkInputs> sets(1 + n_mosa);
   for (Mosa m : all_mosas) {
-    eta[m].resize(n);
-    for (auto& v : eta[m]) v = u(gen);
     sets[0].link[m] = eta[m];
     sets[1 + index(m)].link[m] = eta[m];
   }
@@ -239,15 +241,9 @@ TEST(Michelson, RecycledOutputsAreFreshOnesBitForBit) {
   const std::size_t n = 3000;
   const Delays d = drifting_delays(n, 8.3, 0.02, 2e-8);
   const MichelsonTdi tdi(d);
-  std::mt19937_64 gen(5);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  PerMosa<std::vector<double>> eta;
+  const PerMosa<std::vector<double>> eta = random_links(n, 5);
   std::vector<LinkInputs> sets(3);
-  for (Mosa m : all_mosas) {
-    eta[m].resize(n);
-    for (auto& v : eta[m]) v = u(gen);
-    sets[0].link[m] = eta[m];
-  }
+  for (Mosa m : all_mosas) sets[0].link[m] = eta[m];
   sets[1].link[Mosa::m31] = eta[Mosa::m31];  // reaches X and Z only
   const auto fresh = tdi.evaluate(sets);
   std::vector<Michelson> old = fresh;
