@@ -12,8 +12,8 @@ endif()
 option(TTLSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TTLSIM_BUILD_TESTS "Build the test suite" ON)
 option(TTLSIM_BUILD_BENCH "Build the benchmarks" ON)
-# Tests that read ../shared/data find it through this one setting.
-set(TTLSIM_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Folder holding shared/data (orbit files)")
+# Tests that read the shipped orbit files (data/orbits) find them through this one setting.
+set(TTLSIM_SHARED_DIR "${PROJECT_SOURCE_DIR}" CACHE PATH "Folder holding data/orbits (the shipped orbit files)")
 
 include(cmake/dependencies.cmake)
 include(cmake/ttlsim_module.cmake)
@@ -31,6 +31,11 @@ foreach(m IN LISTS TTLSIM_MODULES)
   endif()
 endforeach()
 add_subdirectory(src/app)
+
+# An installed ttlsim finds its parameter file and orbit data in <prefix>/share/ttlsim (core/data_roots.hpp).
+install(TARGETS ttlsim RUNTIME DESTINATION bin)
+install(FILES params/lisa.toml DESTINATION share/ttlsim/params)
+install(DIRECTORY data/ DESTINATION share/ttlsim/data)
 
 if(TTLSIM_BUILD_TESTS)
   add_subdirectory(tests)

@@ -38,7 +38,7 @@ void oem(benchmark::State& state) {
       std::string(TTLSIM_SHARED_DIR) +
       "/data/orbits/esa-crema-2p0-trailing/trajectory_out_mida-20deg_cw_sg-2nmss_may_launch_lisa";
   if (!std::filesystem::exists(stem + "1.oem")) {
-    state.SkipWithError("shared OEM files not found");
+    state.SkipWithError("shipped OEM files not found (data/orbits)");
     return;
   }
   run(state, orbits::OemOrbits::from_files({stem + "1.oem", stem + "2.oem", stem + "3.oem"}));

@@ -39,7 +39,7 @@ void BM_Oem(benchmark::State& st) {
   const std::string dir = std::string(TTLSIM_SHARED_DIR) + "/data/orbits/esa-crema-2p0-trailing/";
   const std::string stem = dir + "trajectory_out_mida-20deg_cw_sg-2nmss_may_launch_lisa";
   if (!std::filesystem::exists(stem + "1.oem")) {
-    st.SkipWithError("shared OEM files not found");
+    st.SkipWithError("shipped OEM files not found (data/orbits)");
     return;
   }
   run(st, OemOrbits::from_files({stem + "1.oem", stem + "2.oem", stem + "3.oem"}));

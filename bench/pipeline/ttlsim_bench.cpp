@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "pipeline/analyse.hpp"
+#include "pipeline/inputs.hpp"
 #include "pipeline/simulate.hpp"
 
 namespace {
@@ -69,7 +70,6 @@ int run_task(const Args& a) {
   req.config.ttl_level = 23e-3;
   req.config.estimator_names = {"ls", "tikhonov-heuristic"};
   req.config.estimators = {pipeline::Estimator::ls, pipeline::Estimator::tikhonov_heuristic};
-  req.seed_index = a.seed;
   // A short run cannot hold the automatic App. B margin and transient: scale them down.
   if (a.duration < 20000.0) req.config.transient = req.config.margin = 0.1 * a.duration;
 
@@ -81,7 +81,7 @@ int run_task(const Args& a) {
   const double load_before = load_average();
   Clock clock;
   const Clock total;
-  pipeline::SimulationData data = pipeline::simulate(cfg, NoiseKey{0, a.seed});
+  pipeline::SimulationData data = pipeline::simulate(cfg, pipeline::resolve_inputs(cfg), NoiseKey{0, a.seed});
   const std::vector<std::pair<std::string, double>> inner = data.timing;
   record("closed loop + instrument", clock.lap());
   const pipeline::PreparedSimulation sim(std::move(data));

@@ -83,7 +83,10 @@ void print_keys(const std::string& pipeline_name) {
   std::cout << "scenario keys of pipeline '" << p.name() << "' (" << p.result_version() << ")\n";
   for (const auto& k : p.keys()) {
     std::cout << "  " << k.path << " [" << (k.axis == pipeline::Axis::simulation ? "simulation" : "analysis")
-              << "]";
+              << (k.role == pipeline::Role::location   ? ", location: enters no key"
+                  : k.role == pipeline::Role::numerics ? ", numerics: not in the noise key"
+                                                       : "")
+              << (k.truth ? ", truth key" : "") << "]";
     if (!k.units.empty()) std::cout << " (" << k.units << ")";
     std::cout << ": " << k.doc;
     if (!k.choices.empty()) {

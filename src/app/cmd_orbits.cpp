@@ -20,6 +20,7 @@
 #include "core/error.hpp"
 #include "io/timeseries.hpp"
 #include "orbits/orbits_factory.hpp"
+#include "pipeline/inputs.hpp"
 #include "pipeline/lisa_config.hpp"
 #include "pipeline/simulate.hpp"
 

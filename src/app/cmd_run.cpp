@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/output_provenance.hpp"
 #include "campaign/single_task.hpp"
 #include "campaign/task_pipeline.hpp"
 #include "core/stopwatch.hpp"
@@ -98,8 +99,7 @@ void run(const RunArgs& a) {
   const pipeline::SimConfig sim_cfg = pipeline::sim_config(task.sim.values);
   pipeline::AnalysisRequest req;
   req.config = pipeline::analysis_config(task.analysis.values);
-  req.campaign_seed = a.campaign_seed;
-  req.seed_index = a.seed;
+  req.truth_key = pipeline::generator_key(task.analysis.truth_key);
   req.want_spectra = !a.out.empty();
   req.want_timeseries = a.save_timeseries;
   if (a.save_timeseries && a.out.empty()) throw InputError("ttlsim run: --save-timeseries needs --out FILE");
@@ -109,8 +109,9 @@ void run(const RunArgs& a) {
       sim_cfg.duration, sim_cfg.dws_noise, req.config.ttl_mode, req.config.ttl_level, a.seed, a.campaign_seed,
       task.task_key.hex().substr(0, 12));
   ProgressReport progress;
-  pipeline::SimulationData data = pipeline::simulate(sim_cfg, pipeline::generator_key(task.sim.noise_key), {},
-                                                     [&](double f) { progress(f, sim_cfg.duration); });
+  pipeline::SimulationData data =
+      pipeline::simulate(sim_cfg, *task.sim.inputs, pipeline::generator_key(task.sim.noise_key), {},
+                         [&](double f) { progress(f, sim_cfg.duration); });
   std::vector<std::pair<std::string, double>> timing = data.timing;
   const auto t_prep = SteadyClock::now();
   const pipeline::PreparedSimulation prepared(std::move(data));
@@ -126,12 +127,11 @@ void run(const RunArgs& a) {
     io::File f = io::File::create(a.out);
     pipeline::write_task_result(f, r);
     f.write_string("config/scenario", task.sim.canonical + task.analysis.canonical);
-    f.set_attr("/", "generator", std::string("ttlsim run"));
+    write_provenance(f, "ttlsim run", task.parameters, task.sim.noise_key);
     f.set_attr("/", "config", a.config);
     f.set_attr("/", "seed", static_cast<std::int64_t>(a.seed));
     f.set_attr("/", "campaign_seed", static_cast<std::int64_t>(a.campaign_seed));
     f.set_attr("/", "task_key", task.task_key.hex());
-    f.set_attr("/", "noise_key", task.sim.noise_key.hex());
     f.set_attr("/", "orbits", prepared.data().orbits_description);
     f.set_attr("/", "result_version", p.result_version());
     f.close();

@@ -1,6 +1,7 @@
-// `ttlsim simulate`: the closed loop of the three spacecraft (closedloop::Constellation) for one
-// configuration and seed, written as SimProducts in the time-series layout
-// (docs/timeseries-layout.md; docs/physics-model/closedloop.md) with the Welch ASD of every channel:
+// `ttlsim simulate`: the closed loop of the three spacecraft (closedloop::Constellation) of one
+// scenario and seed — the closed-loop stage of `ttlsim run`, with the same resolution and noise key — written
+// as SimProducts in the time-series layout (docs/timeseries-layout.md; docs/physics-model/closedloop.md) with
+// the Welch ASD of every channel:
 //   /timeseries                 attrs fs, t0, size (4 Hz ADC output grid), adc_delay
 //     states/sc1/theta …        every series of closedloop::SimProducts, units attribute; every
 //     dws_phi_rate/12 …         leaf group also carries fs, t0, size
@@ -14,16 +15,16 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/output_provenance.hpp"
+#include "campaign/single_task.hpp"
+#include "campaign/task_pipeline.hpp"
 #include "closedloop/constellation.hpp"
-#include "closedloop/simulation_config.hpp"
-#include "control/dfacs_config.hpp"
-#include "core/constants.hpp"
-#include "core/error.hpp"
-#include "core/parameters.hpp"
 #include "core/stopwatch.hpp"
 #include "dsp/welch.hpp"
-#include "instrument/beatnote_simulator.hpp"
 #include "io/timeseries.hpp"
+#include "pipeline/inputs.hpp"
+#include "pipeline/lisa_pipeline.hpp"
+#include "pipeline/simulate.hpp"
 
 namespace ttlsim::app {
 
@@ -37,57 +38,64 @@ struct SimulateArgs {
   std::string out = "sim.h5";
 };
 
-void run(const SimulateArgs& a) {
-  const closedloop::SimulationConfig sc = closedloop::load_simulation_config(a.config, a.set);
-  const std::filesystem::path params_file = sc.params.empty() ? default_parameter_path() : sc.params;
-  closedloop::ConstellationConfig cfg;
-  cfg.params = load_parameters(params_file);
-  cfg.dfacs = control::load_dfacs(params_file);
-  if (sc.dws_noise) cfg.params.sensing.dws_eta = cfg.params.sensing.dws_phi = *sc.dws_noise;
-  cfg.noise = sc.noise;
-  cfg.orbit_step = sc.orbit_step;
-  cfg.key = NoiseKey{a.campaign_seed, a.seed};
-  cfg.adc_taps = instrument::default_adc_taps(constants::fs_physics);
+// Analysis keys a scenario sets explicitly: accepted (one scenario file serves every command) and
+// reported, since this command stops before the analysis.
+void report_unused(const pipeline::Scenario& values, const pipeline::TaskPipeline& p) {
+  std::string unused;
+  for (const auto& k : p.keys())
+    if (k.axis == pipeline::Axis::analysis && values.contains(k.path))
+      unused += (unused.empty() ? "" : ", ") + k.path;
+  if (!unused.empty()) spdlog::info("simulate: analysis keys not used by this command: {}", unused);
+}
 
-  const TimeGrid grid{0.0, 1.0 / constants::fs_physics,
-                      static_cast<std::size_t>(std::llround(sc.duration * constants::fs_physics))};
-  const auto orbits = orbits::make_orbits(sc.orbits, grid.t0, grid.t_end());
-  spdlog::info("simulate: {} s at {} Hz on {}, DWS readout {:.3g}/{:.3g} rad/√Hz, noise {}, key ({}, {})",
-               sc.duration, grid.fs(), orbits->description(), cfg.params.sensing.dws_eta,
-               cfg.params.sensing.dws_phi, sc.noise ? "on" : "off", a.campaign_seed, a.seed);
+void run(const SimulateArgs& a) {
+  const pipeline::TaskPipeline& p = campaign::find_pipeline("lisa");
+  const pipeline::Scenario values = campaign::read_scenario_file(a.config, a.set, p);
+  report_unused(values, p);
+  // The same resolution and noise key as `ttlsim run` and campaign task `seed` of this scenario.
+  const campaign::SingleTask task = campaign::single_task(p, values, a.campaign_seed, a.seed);
+  const pipeline::SimConfig sc = pipeline::sim_config(task.sim.values);
+  const int navg = pipeline::analysis_config(task.analysis.values).spectra_navg;
+  const closedloop::ConstellationConfig cfg =
+      pipeline::constellation_config(sc, *task.sim.inputs, pipeline::generator_key(task.sim.noise_key));
+  const TimeGrid grid = pipeline::physics_grid(sc);
+  const auto orbits = pipeline::orbits_of(sc, *task.sim.inputs, grid.t0, grid.t_end() + 60.0);
+  spdlog::info(
+      "simulate: {} s at {} Hz on {}, DWS readout {:.3g} rad/√Hz, seed {} (campaign seed {}), noise key {}",
+      sc.duration, grid.fs(), orbits->description(), sc.dws_noise, a.seed, a.campaign_seed,
+      task.sim.noise_key.hex().substr(0, 12));
   const auto start = SteadyClock::now();
-  const closedloop::SimProducts p = closedloop::simulate_constellation(*orbits, grid, cfg);
-  const double seconds = seconds_since(start);
-  spdlog::info("simulate: {} outputs at {} Hz in {:.2f} s", p.grid.size, p.grid.fs(), seconds);
+  const closedloop::SimProducts prod = closedloop::simulate_constellation(*orbits, grid, cfg);
+  spdlog::info("simulate: {} outputs at {} Hz in {:.2f} s", prod.grid.size, prod.grid.fs(),
+               seconds_since(start));
 
   io::File f = io::File::create(a.out);
-  io::write_time_grid(f, "timeseries", p.grid);
+  io::write_time_grid(f, "timeseries", prod.grid);
   std::set<std::string> groups;
-  for (const closedloop::Series& s : p.series) {
+  for (const closedloop::Series& s : prod.series) {
     const std::string group = "timeseries/" + s.name.substr(0, s.name.rfind('/'));
-    if (groups.insert(group).second) io::write_time_grid(f, group, p.grid);
+    if (groups.insert(group).second) io::write_time_grid(f, group, prod.grid);
     io::write_series(f, group, s.name.substr(s.name.rfind('/') + 1), s.data, s.units);
   }
-  f.set_attr("timeseries", "adc_delay", p.adc_delay);
+  f.set_attr("timeseries", "adc_delay", prod.adc_delay);
   dsp::WelchOptions w;
-  w.navg = static_cast<std::size_t>(sc.spectra_navg);
+  w.navg = static_cast<std::size_t>(navg);
   w.detrend = dsp::Detrend::window_mean;  // as the task's stored spectra (pipeline/bulk.cpp)
-  for (const closedloop::Series& s : p.series) {
-    const dsp::Spectrum sp = dsp::welch(s.data, p.grid.fs(), w);
+  for (const closedloop::Series& s : prod.series) {
+    const dsp::Spectrum sp = dsp::welch(s.data, prod.grid.fs(), w);
     const std::string g = "spectra/" + s.name;
     f.write(g + "/f", sp.f, "Hz");
     f.write(g + "/asd", sp.asd(), s.units + "/sqrt(Hz)");
   }
   f.set_attr("spectra", "window", std::string("nuttall4"));
-  f.set_attr("spectra", "navg", static_cast<std::int64_t>(sc.spectra_navg));
-  f.set_attr("/", "generator", std::string("ttlsim simulate"));
-  f.set_attr("/", "config", sc.source);
+  f.set_attr("spectra", "navg", static_cast<std::int64_t>(navg));
+  write_provenance(f, "ttlsim simulate", task.parameters, task.sim.noise_key);
+  f.write_string("config/scenario", task.sim.canonical);
+  f.set_attr("/", "config", a.config);
   f.set_attr("/", "orbits", orbits->description());
-  f.set_attr("/", "parameters", params_file.string());
   f.set_attr("/", "seed", static_cast<std::int64_t>(a.seed));
   f.set_attr("/", "campaign_seed", static_cast<std::int64_t>(a.campaign_seed));
-  f.set_attr("/", "dws_noise_eta", cfg.params.sensing.dws_eta);
-  f.set_attr("/", "dws_noise_phi", cfg.params.sensing.dws_phi);
+  f.set_attr("/", "dws_noise", sc.dws_noise);
   f.close();
   spdlog::info("simulate: wrote {}", a.out);
 }
@@ -99,10 +107,12 @@ void register_simulate(CLI::App& app) {
   CLI::App* cmd =
       app.add_subcommand("simulate", "Closed-loop simulation of the three spacecraft (SimProducts)");
   cmd->add_option("--config", args->config,
-                  "simulation config (TOML: duration, params, dws_noise, [orbits], ...)")
-      ->required();
+                  "scenario file (the keys of `ttlsim run` and a campaign's [base]; analysis keys are "
+                  "accepted and reported as unused); none: the defaults");
   cmd->add_option("--set", args->set, "override a config key: dotted.key=TOML-literal (repeatable)");
-  cmd->add_option("--seed", args->seed, "seed index (task key of the noise streams)")->capture_default_str();
+  cmd->add_option("--seed", args->seed,
+                  "seed index: the noise of campaign task `seed` and of `ttlsim run --seed`")
+      ->capture_default_str();
   cmd->add_option("--campaign-seed", args->campaign_seed, "campaign seed of the noise streams")
       ->capture_default_str();
   cmd->add_option("--out", args->out, "output HDF5 file")->capture_default_str();

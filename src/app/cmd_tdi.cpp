@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "campaign/provenance.hpp"
 #include "core/error.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/timeseries.hpp"
@@ -102,6 +103,10 @@ void run(const TdiArgs& a) {
   out.set_attr(g, "lagrange_order_data", opt.data_order);
   out.set_attr(g, "lagrange_order_delay", opt.delay_order);
   out.set_attr(g, "combination", "second-generation Michelson (paper Eq. def-tdi-operator), Doppler delays");
+  // What the input says of how it was made travels with the TDI outputs; the code version is ours.
+  for (const char* attr : {"parameters", "parameters_sha256", "noise_generator", "noise_key"})
+    if (in.has_attr("/", attr)) out.set_attr(g, attr, in.attr_string("/", attr));
+  out.set_attr(g, "code_version", campaign::code_version());
   spdlog::info("TDI X, Y, Z, A, E, T of {} samples at {} Hz written to '{}' in {} (valid samples [{}, {}))",
                grid.size, grid.fs(), g, out.path(), xyz.first_valid, xyz.last_valid);
 }

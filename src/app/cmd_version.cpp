@@ -10,6 +10,8 @@
 #include <string>
 
 #include "app/commands.hpp"
+#include "core/data_roots.hpp"
+#include "core/noise_stream.hpp"
 
 namespace ttlsim::app {
 
@@ -30,7 +32,8 @@ std::string version_text() {
        "." + std::to_string(rel) + ", sundials " SUNDIALS_VERSION ", " + fftw_version + ", spdlog " +
        std::to_string(SPDLOG_VER_MAJOR) + "." + std::to_string(SPDLOG_VER_MINOR) + "." +
        std::to_string(SPDLOG_VER_PATCH) + ", " + mpi + "\n";
-  s += "rng: Random123 Philox4x64-10, Box-Muller (keyed by campaign seed, task key, stream name)";
+  s += std::string("noise generator: ") + noise_generator_id + " (keyed by a task's noise or truth key)\n";
+  s += "parameters and data from: " + data_roots().front().string();
   return s;
 }
 }  // namespace

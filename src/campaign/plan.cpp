@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <numeric>
 
 #include "campaign/canonical.hpp"
 #include "campaign/sha256.hpp"
+#include "core/error.hpp"
 
 namespace ttlsim::campaign {
 
@@ -27,9 +29,82 @@ Spec spec_of(const pipeline::Scenario& values, const std::string& canonical, std
   s.attempt = attempt;
   return s;
 }
+
+// Canonical text of the keys of s whose KeySpec passes keep.
+template <class Keep>
+std::string canonical_of(const TaskPipeline& pipe, const pipeline::Scenario& s, Keep keep) {
+  pipeline::Scenario kept;
+  for (const auto& k : pipe.keys())
+    if (keep(k) && s.contains(k.path)) kept[k.path] = s.at(k.path);
+  return canonical_text(kept);
+}
+
 }  // namespace
 
-PlannedScenario resolve_scenario(const TaskPipeline& pipe, const pipeline::Scenario& values) {
+PlannedInputs planned_inputs(pipeline::ResolvedInputs resolved) {
+  PlannedInputs p;
+  for (const auto& [name, value] : resolved.identity)
+    p.digests += "inputs." + name + ".sha256=" + sha256(value).hex() + "\n";
+  p.parameters = resolved.parameters;
+  p.resolved = std::make_shared<const pipeline::ResolvedInputs>(std::move(resolved));
+  return p;
+}
+
+InputResolver reading_resolver(const TaskPipeline& pipe) {
+  auto cache = std::make_shared<std::map<std::string, PlannedInputs>>();
+  return [&pipe, cache](const pipeline::Scenario& simulation, const std::string& canonical) {
+    auto it = cache->find(canonical);
+    if (it == cache->end())
+      it = cache->emplace(canonical, planned_inputs(pipe.resolve_inputs(simulation))).first;
+    return it->second;
+  };
+}
+
+InputResolver given_resolver(std::map<std::string, PlannedInputs> inputs, const std::string& source) {
+  auto given = std::make_shared<const std::map<std::string, PlannedInputs>>(std::move(inputs));
+  return [given, source](const pipeline::Scenario&, const std::string& canonical) {
+    const auto it = given->find(canonical);
+    if (it == given->end())
+      throw InputError(source + ": holds no resolved inputs for the simulation {" + canonical + "}");
+    return it->second;
+  };
+}
+
+std::string inputs_json(const std::map<std::string, PlannedInputs>& inputs, bool with_content) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [canonical, in] : inputs) {
+    nlohmann::json e = {{"digests", in.digests}, {"parameters", in.parameters}};
+    if (with_content && in.resolved) {
+      e["content"] = in.resolved->content;
+      e["identity"] = in.resolved->identity;
+    }
+    j[canonical] = std::move(e);
+  }
+  return j.dump();
+}
+
+std::map<std::string, PlannedInputs> inputs_from_json(const std::string& json) {
+  std::map<std::string, PlannedInputs> out;
+  const nlohmann::json parsed = nlohmann::json::parse(json);
+  for (const auto& [canonical, e] : parsed.items()) {
+    PlannedInputs in;
+    if (e.contains("content")) {
+      pipeline::ResolvedInputs r;
+      r.content = e.at("content").get<std::map<std::string, std::string>>();
+      r.identity = e.at("identity").get<std::map<std::string, std::string>>();
+      r.parameters = e.at("parameters").get<std::string>();
+      in = planned_inputs(std::move(r));
+    } else {
+      in.digests = e.at("digests").get<std::string>();
+      in.parameters = e.at("parameters").get<std::string>();
+    }
+    out[canonical] = std::move(in);
+  }
+  return out;
+}
+
+PlannedScenario resolve_scenario(const TaskPipeline& pipe, const pipeline::Scenario& values,
+                                 const InputResolver& resolver) {
   PlannedScenario sc;
   for (const auto& k : pipe.keys()) sc.values[k.path] = k.default_value;
   for (const auto& [k, v] : values) sc.values[k] = v;
@@ -38,22 +113,34 @@ PlannedScenario resolve_scenario(const TaskPipeline& pipe, const pipeline::Scena
   sc.canonical = canonical_text(sc.values);
   sc.simulation_canonical = canonical_text(sc.simulation);
   sc.analysis_canonical = canonical_text(sc.analysis);
+  sc.simulation_keys = canonical_of(
+      pipe, sc.simulation, [](const pipeline::KeySpec& k) { return k.role != pipeline::Role::location; });
   sc.estimators = pipe.estimators(sc.analysis);
+  sc.inputs = resolver(sc.simulation, sc.simulation_canonical);
   return sc;
 }
 
-TaskKeys task_keys(const std::string& pipeline_name, const std::string& result_version,
-                   std::uint64_t campaign_seed, std::uint64_t seed_index, const PlannedScenario& sc) {
+TaskKeys task_keys(const TaskPipeline& pipe, const std::string& result_version, std::uint64_t campaign_seed,
+                   std::uint64_t seed_index, const PlannedScenario& sc) {
+  using pipeline::KeySpec;
+  using pipeline::Role;
+  const std::string physical =
+      canonical_of(pipe, sc.simulation, [](const KeySpec& k) { return k.role == Role::physical; });
+  const std::string truth = canonical_of(pipe, sc.analysis, [](const KeySpec& k) { return k.truth; });
+  const std::string all =
+      canonical_of(pipe, sc.values, [](const KeySpec& k) { return k.role != Role::location; });
   TaskKeys k;
-  k.noise_key = sha256(key_header("ttlsim-noise-v1", campaign_seed, seed_index) + sc.simulation_canonical);
-  k.variant_key = sha256(key_header("ttlsim-variant-v1", campaign_seed, seed_index) + sc.analysis_canonical);
-  k.task_key = sha256(key_header("ttlsim-task-v1", campaign_seed, seed_index) + "pipeline=" + pipeline_name +
-                      "\nresult_version=" + result_version + "\n" + sc.canonical);
+  k.noise_key =
+      sha256(key_header("ttlsim-noise-v2", campaign_seed, seed_index) + physical + sc.inputs.digests);
+  k.truth_key = sha256(key_header("ttlsim-truth-v1", campaign_seed, seed_index) + truth);
+  k.task_key = sha256(key_header("ttlsim-task-v2", campaign_seed, seed_index) + "pipeline=" + pipe.name() +
+                      "\nresult_version=" + result_version + "\n" + all + sc.inputs.digests);
   return k;
 }
 
-Plan make_plan(const CampaignSpec& spec, const std::string* result_version) {
+Plan make_plan(const CampaignSpec& spec, const std::string* result_version, const InputResolver* resolver) {
   const TaskPipeline& pipe = spec.task_pipeline();
+  const InputResolver resolve = resolver ? *resolver : reading_resolver(pipe);
   Plan plan;
   plan.pipeline = pipe.name();
   plan.result_version = result_version ? *result_version : pipe.result_version();
@@ -83,9 +170,11 @@ Plan make_plan(const CampaignSpec& spec, const std::string* result_version) {
         values[axis.key] = axis.values[rest % axis.values.size()];
         rest /= axis.values.size();
       }
-      PlannedScenario sc = resolve_scenario(pipe, values);
-      auto [it, inserted] = sim_index.emplace(sc.simulation_canonical, plan.simulations.size());
-      if (inserted) plan.simulations.push_back(sc.simulation_canonical);
+      PlannedScenario sc = resolve_scenario(pipe, values, resolve);
+      plan.inputs.emplace(sc.simulation_canonical, sc.inputs);
+      const std::string identity = sc.simulation_keys + sc.inputs.digests;
+      auto [it, inserted] = sim_index.emplace(identity, plan.simulations.size());
+      if (inserted) plan.simulations.push_back(identity);
       sc.simulation_index = it->second;
       for (const auto& e : sc.estimators)
         if (std::find(plan.estimators.begin(), plan.estimators.end(), e) == plan.estimators.end())
@@ -108,9 +197,9 @@ Plan make_plan(const CampaignSpec& spec, const std::string* result_version) {
       t.scenario = s;
       t.seed_index = seed;
       t.unit = sc.simulation_index * spec.n_seeds + seed;
-      const TaskKeys k = task_keys(plan.pipeline, plan.result_version, spec.seed, seed, sc);
+      const TaskKeys k = task_keys(pipe, plan.result_version, spec.seed, seed, sc);
       t.noise_key = k.noise_key;
-      t.variant_key = k.variant_key;
+      t.truth_key = k.truth_key;
       t.task_key = k.task_key;
       plan.units[t.unit].tasks.push_back(t.id);
       plan.tasks.push_back(t);
@@ -131,6 +220,13 @@ Plan make_plan(const CampaignSpec& spec, const std::string* result_version) {
   return plan;
 }
 
+Plan recorded_plan(const CampaignSpec& spec, const nlohmann::json& run, const std::string& source) {
+  const std::string version = run.at("result_version").get<std::string>();
+  if (!run.contains("inputs")) return make_plan(spec, &version);
+  const InputResolver recorded = given_resolver(inputs_from_json(run.at("inputs").dump()), source);
+  return make_plan(spec, &version, &recorded);
+}
+
 std::vector<std::size_t> Plan::schedule_order() const {
   std::vector<std::size_t> order(units.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
@@ -145,15 +241,16 @@ pipeline::SimSpec make_sim_spec(const PlannedScenario& sc, std::uint64_t campaig
   auto s =
       spec_of<pipeline::SimSpec>(sc.simulation, sc.simulation_canonical, campaign_seed, seed_index, attempt);
   s.noise_key = noise_key;
+  s.inputs = sc.inputs.resolved;
   return s;
 }
 
 pipeline::AnalysisSpec make_analysis_spec(const PlannedScenario& sc, std::uint64_t campaign_seed,
-                                          std::uint64_t seed_index, const pipeline::Key& variant_key,
+                                          std::uint64_t seed_index, const pipeline::Key& truth_key,
                                           int attempt) {
   auto a =
       spec_of<pipeline::AnalysisSpec>(sc.analysis, sc.analysis_canonical, campaign_seed, seed_index, attempt);
-  a.variant_key = variant_key;
+  a.truth_key = truth_key;
   return a;
 }
 
@@ -164,7 +261,7 @@ pipeline::SimSpec Plan::sim_spec(const WorkUnit& unit, int attempt) const {
 
 pipeline::AnalysisSpec Plan::analysis_spec(const PlannedTask& task, int attempt) const {
   auto a =
-      make_analysis_spec(scenarios[task.scenario], campaign_seed, task.seed_index, task.variant_key, attempt);
+      make_analysis_spec(scenarios[task.scenario], campaign_seed, task.seed_index, task.truth_key, attempt);
   a.want_spectra = task.seed_index < spectra_seeds;
   a.want_timeseries = task.seed_index < timeseries_seeds;
   return a;

@@ -4,12 +4,17 @@
 // scenarios with the same simulation part share one simulation, and every (simulation, seed)
 // pair becomes one work unit that runs simulate() once and analyse() for each of its tasks.
 //
-// Keys (SHA-256, hex; docs/campaign-spec.md, "Keys"):
-//   noise key   = H("ttlsim-noise-v1\n" campaign_seed seed_index sim-canonical)
-//   variant key = H("ttlsim-variant-v1\n" campaign_seed seed_index analysis-canonical)
-//   task key    = H("ttlsim-task-v1\n" pipeline result_version campaign_seed seed_index canonical)
+// Keys (SHA-256, hex; docs/campaign-spec.md, "Keys"), over canonical texts without location keys
+// (KeySpec::role) and with the digests of the resolved inputs (parameter and orbit content):
+//   noise key = H("ttlsim-noise-v2\n" campaign_seed seed_index physical-simulation-keys input-digests)
+//   truth key = H("ttlsim-truth-v1\n" campaign_seed seed_index truth-keys)
+//   task key  = H("ttlsim-task-v2\n" campaign_seed seed_index pipeline result_version keys input-digests)
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -18,10 +23,28 @@
 
 namespace ttlsim::campaign {
 
+// A simulation's resolved inputs as planning uses them: the content simulate() reads (null in a plan
+// rebuilt from a record, which only matches keys), the digest lines that enter its keys
+// ("inputs.<name>.sha256=<hex>\n" per identity entry) and the canonical parameter text.
+struct PlannedInputs {
+  std::shared_ptr<const pipeline::ResolvedInputs> resolved;
+  std::string digests;
+  std::string parameters;
+};
+PlannedInputs planned_inputs(pipeline::ResolvedInputs resolved);
+
+// How planning obtains the inputs of a simulation part (by its canonical text with location keys):
+// read the files (rank 0, pipeline::TaskPipeline::resolve_inputs), or take what rank 0 read or a
+// journal recorded.
+using InputResolver =
+    std::function<PlannedInputs(const pipeline::Scenario& simulation, const std::string& canonical)>;
+
 struct PlannedScenario {
   pipeline::Scenario values;  // defaults ⊕ base ⊕ explicit scenario ⊕ grid point
   pipeline::Scenario simulation, analysis;
-  std::string canonical, simulation_canonical, analysis_canonical;
+  std::string canonical, simulation_canonical, analysis_canonical;  // every key, locations included
+  std::string simulation_keys;  // canonical text of the simulation keys without locations
+  PlannedInputs inputs;
   std::size_t simulation_index = 0;  // into Plan::simulations
   std::vector<std::string> estimators;
 };
@@ -31,7 +54,7 @@ struct PlannedTask {
   std::size_t scenario = 0;
   std::uint64_t seed_index = 0;
   std::size_t unit = 0;
-  pipeline::Key task_key, noise_key, variant_key;
+  pipeline::Key task_key, noise_key, truth_key;
 };
 
 struct WorkUnit {
@@ -47,7 +70,10 @@ struct Plan {
   std::uint64_t campaign_seed = 0, n_seeds = 0;
   std::uint64_t spectra_seeds = 0, timeseries_seeds = 0;  // bulk arrays for seed indices < K
   std::vector<PlannedScenario> scenarios;
-  std::vector<std::string> simulations;  // canonical text of each distinct simulation part
+  // Identity of each distinct simulation part: its keys without locations and its input digests.
+  std::vector<std::string> simulations;
+  // Resolved inputs by the canonical text (with locations) of each simulation part planned.
+  std::map<std::string, PlannedInputs> inputs;
   std::vector<PlannedTask> tasks;
   std::vector<WorkUnit> units;
   std::vector<std::string> estimators;  // union over scenarios, in first-appearance order
@@ -61,25 +87,42 @@ struct Plan {
   pipeline::AnalysisSpec analysis_spec(const PlannedTask& task, int attempt) const;
 };
 
-// result_version: the pipeline's own unless given (tools planning a file written by another build).
-Plan make_plan(const CampaignSpec& spec, const std::string* result_version = nullptr);
+// result_version: the pipeline's own unless given (tools planning a file written by another build);
+// resolver: reads the files through the pipeline unless given.
+Plan make_plan(const CampaignSpec& spec, const std::string* result_version = nullptr,
+               const InputResolver* resolver = nullptr);
+
+// The plan of a journal's run entry (its spec, result_version and recorded inputs): the files are not
+// re-read, since they may have changed since — which is what a resume must find out. A run entry
+// without recorded inputs (older journals) is planned by reading them.
+Plan recorded_plan(const CampaignSpec& spec, const nlohmann::json& run, const std::string& source);
 
 // One scenario as planning resolves it: the pipeline's defaults ⊕ values, split by the axis each
-// key declares, with canonical texts and estimators (simulation_index left 0).
-PlannedScenario resolve_scenario(const TaskPipeline& pipe, const pipeline::Scenario& values);
+// key declares, with canonical texts, estimators and inputs (simulation_index left 0).
+PlannedScenario resolve_scenario(const TaskPipeline& pipe, const pipeline::Scenario& values,
+                                 const InputResolver& resolver);
+// The resolver that reads the files through the pipeline, once per distinct simulation part.
+InputResolver reading_resolver(const TaskPipeline& pipe);
+// A resolver over inputs given by canonical text (InputError for a simulation part not among them).
+InputResolver given_resolver(std::map<std::string, PlannedInputs> inputs, const std::string& source);
+
+// Inputs as JSON: {canonical: {digests, parameters[, content, identity]}} (with_content: what a worker
+// needs to simulate; without: what a journal records to match keys later).
+std::string inputs_json(const std::map<std::string, PlannedInputs>& inputs, bool with_content);
+std::map<std::string, PlannedInputs> inputs_from_json(const std::string& json);
 
 struct TaskKeys {
-  pipeline::Key task_key, noise_key, variant_key;
+  pipeline::Key task_key, noise_key, truth_key;
 };
 // The three keys of scenario sc at seed_index (the formulas at the top of this file).
-TaskKeys task_keys(const std::string& pipeline_name, const std::string& result_version,
-                   std::uint64_t campaign_seed, std::uint64_t seed_index, const PlannedScenario& sc);
+TaskKeys task_keys(const TaskPipeline& pipe, const std::string& result_version, std::uint64_t campaign_seed,
+                   std::uint64_t seed_index, const PlannedScenario& sc);
 
 // What simulate() and analyse() are given for scenario sc at seed_index.
 pipeline::SimSpec make_sim_spec(const PlannedScenario& sc, std::uint64_t campaign_seed,
                                 std::uint64_t seed_index, const pipeline::Key& noise_key, int attempt);
 pipeline::AnalysisSpec make_analysis_spec(const PlannedScenario& sc, std::uint64_t campaign_seed,
-                                          std::uint64_t seed_index, const pipeline::Key& variant_key,
+                                          std::uint64_t seed_index, const pipeline::Key& truth_key,
                                           int attempt);
 
 }  // namespace ttlsim::campaign

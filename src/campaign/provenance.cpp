@@ -25,7 +25,8 @@ std::string library_versions() {
 
 std::string rng_scheme() {
   return "Random123 Philox4x64-10 keyed by the first 128 bits of the SHA-256 noise key (simulation) or "
-         "variant key (analysis), counter (index, stream, 0, 0); Gaussians by Random123 boxmuller";
+         "truth key (true coefficients), counter (index, stream, domain, 0); Gaussians by Random123 "
+         "boxmuller";
 }
 
 std::string utc_now() {

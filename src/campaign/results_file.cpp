@@ -11,6 +11,7 @@
 #include "campaign/provenance.hpp"
 #include "campaign/sha256.hpp"
 #include "core/error.hpp"
+#include "core/noise_stream.hpp"
 #include "io/hdf5_file.hpp"
 
 namespace ttlsim::campaign {
@@ -276,6 +277,9 @@ void write_results_file(const std::string& path, const CampaignSpec& spec, const
     }
     f.create_group("simulations");
     write_strings(f, "simulations/canonical", plan.simulations);
+    std::vector<std::string> parameters(plan.simulations.size());
+    for (const auto& sc : plan.scenarios) parameters[sc.simulation_index] = sc.inputs.parameters;
+    write_strings(f, "simulations/parameters", parameters);
 
     const Progress p = progress_of(plan, journal);
     std::string est;
@@ -300,6 +304,7 @@ void write_results_file(const std::string& path, const CampaignSpec& spec, const
     f.set_attr("/", "build_flags", build_flags());
     f.set_attr("/", "library_versions", library_versions());
     f.set_attr("/", "rng_scheme", rng_scheme());
+    f.set_attr("/", "noise_generator", std::string(noise_generator_id));
     f.set_attr("/", "started_utc", info.started_utc);
     f.set_attr("/", "finished_utc", info.finished_utc);
     f.set_attr("/", "complete", std::int64_t{p.pending == 0 ? 1 : 0});

@@ -25,6 +25,8 @@
 #include "campaign/provenance.hpp"
 #include "campaign/results_file.hpp"
 #include "campaign/sha256.hpp"
+#include "core/noise_stream.hpp"
+#include "core/toml_canonical.hpp"
 
 namespace ttlsim::campaign {
 
@@ -105,6 +107,16 @@ struct Preflight {
   JournalContent journal;
 };
 
+// The orbit digest lines of a digest text, shortened for a message.
+std::string orbits_of_digests(const std::string& digests) {
+  std::istringstream in(digests);
+  std::string out;
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("inputs.orbits", 0) == 0)
+      out += (out.empty() ? "" : " ") + line.substr(line.find('=') + 1, 12);
+  return out;
+}
+
 std::string describe_dropped(const Plan& old_plan, const std::set<std::string>& new_keys) {
   std::size_t dropped = 0;
   std::string example;
@@ -120,6 +132,22 @@ std::string describe_dropped(const Plan& old_plan, const std::set<std::string>& 
   return "the new spec drops or changes " + std::to_string(dropped) + " of the " +
          std::to_string(old_plan.tasks.size()) + " recorded tasks (e.g. " + example +
          "); a resume may only add seeds or grid points";
+}
+
+// The first simulation whose parameter or orbit content differs from what its recorded tasks were
+// computed with, as one phrase ("" when none does).
+std::string describe_changed_inputs(const Plan& old_plan, const Plan& plan) {
+  std::map<std::string, const PlannedInputs*> old_inputs;
+  for (const auto& sc : old_plan.scenarios) old_inputs.emplace(sc.simulation_keys, &sc.inputs);
+  for (const auto& sc : plan.scenarios) {
+    const auto it = old_inputs.find(sc.simulation_keys);
+    if (it == old_inputs.end() || it->second->digests == sc.inputs.digests) continue;
+    if (it->second->parameters != sc.inputs.parameters)
+      return "parameter content differs: " + first_difference(it->second->parameters, sc.inputs.parameters);
+    return "orbit data differs from what the recorded tasks were computed with (" +
+           orbits_of_digests(it->second->digests) + " → " + orbits_of_digests(sc.inputs.digests) + ")";
+  }
+  return "";
 }
 
 Preflight preflight(const RunOptions& opt, const CampaignSpec& spec, const Plan& plan) {
@@ -165,10 +193,13 @@ Preflight preflight(const RunOptions& opt, const CampaignSpec& spec, const Plan&
                   fixed_settings_text(old) + "; now: " + fixed_settings_text(spec) + ")";
         std::replace(problem.begin(), problem.end(), '\n', ' ');
       } else {
-        std::set<std::string> keys;
-        for (const auto& t : plan.tasks) keys.insert(t.task_key.hex());
-        const Plan old_plan = make_plan(old);
-        problem = describe_dropped(old_plan, keys);
+        const Plan old_plan = recorded_plan(old, last, journal_path(opt.out));
+        problem = describe_changed_inputs(old_plan, plan);
+        if (problem.empty()) {
+          std::set<std::string> keys;
+          for (const auto& t : plan.tasks) keys.insert(t.task_key.hex());
+          problem = describe_dropped(old_plan, keys);
+        }
         if (problem.empty()) p.mode = old_plan.tasks.size() == plan.tasks.size() ? "resume" : "extend";
       }
     } catch (const InputError& e) {
@@ -301,10 +332,13 @@ void run_campaign(const RunOptions& opt) {
     if (failure) std::rethrow_exception(failure);
     return;
   }
+  // Workers plan with exactly the parameter and orbit content rank 0 read: no worker reads a file.
   text = broadcast_string(text);
+  const std::string inputs = broadcast_string(rank == 0 ? inputs_json(plan->inputs, true) : std::string());
   if (rank != 0) {
     spec = parse_campaign_spec(text, opt.spec_path);
-    plan = make_plan(*spec);
+    const InputResolver given = given_resolver(inputs_from_json(inputs), "the inputs rank 0 read");
+    plan = make_plan(*spec, nullptr, &given);
   }
 
   std::unique_ptr<ResultsLock> lock;
@@ -346,6 +380,8 @@ void run_campaign(const RunOptions& opt) {
                    {"spec_sha256", sha256(spec->text).hex()},
                    {"pipeline", plan->pipeline},
                    {"result_version", plan->result_version},
+                   {"noise_generator", noise_generator_id},
+                   {"inputs", nlohmann::json::parse(inputs_json(plan->inputs, false))},
                    {"code_version", code_version()}},
                   true);
   jc.runs.push_back(nlohmann::json{{"run", pf.run},

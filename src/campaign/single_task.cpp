@@ -51,11 +51,12 @@ pipeline::Scenario read_scenario_file(const std::string& path, const std::vector
 
 SingleTask single_task(const TaskPipeline& p, const pipeline::Scenario& values, std::uint64_t campaign_seed,
                        std::uint64_t seed_index) {
-  const PlannedScenario sc = resolve_scenario(p, values);
-  const TaskKeys k = task_keys(p.name(), p.result_version(), campaign_seed, seed_index, sc);
+  const PlannedScenario sc = resolve_scenario(p, values, reading_resolver(p));
+  const TaskKeys k = task_keys(p, p.result_version(), campaign_seed, seed_index, sc);
   SingleTask t;
   t.sim = make_sim_spec(sc, campaign_seed, seed_index, k.noise_key, 1);
-  t.analysis = make_analysis_spec(sc, campaign_seed, seed_index, k.variant_key, 1);
+  t.analysis = make_analysis_spec(sc, campaign_seed, seed_index, k.truth_key, 1);
+  t.parameters = sc.inputs.parameters;
   t.estimators = sc.estimators;
   t.task_key = k.task_key;
   return t;

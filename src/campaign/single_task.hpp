@@ -2,7 +2,7 @@
 // One task outside a campaign, exactly as a campaign would run it (`ttlsim run --config FILE
 // [--set k=v]... --seed N --campaign-seed S`): the scenario file holds scenario keys the way a
 // campaign's [base] does (docs/campaign-spec.md, "Single task"), and single_task() resolves them with
-// the same code as make_plan, so its noise, variant and task keys and canonical texts equal those of
+// the same code as make_plan, so its noise, truth and task keys and canonical texts equal those of
 // the corresponding task in a one-scenario campaign.
 #include <cstdint>
 #include <string>
@@ -24,9 +24,10 @@ pipeline::Scenario read_scenario_file(const std::string& path, const std::vector
                                       const TaskPipeline& p);
 
 struct SingleTask {
-  pipeline::SimSpec sim;            // values, canonical, campaign_seed, seed_index, noise_key; attempt 1
-  pipeline::AnalysisSpec analysis;  // values, canonical, ..., variant_key; no bulk outputs requested
+  pipeline::SimSpec sim;            // values, canonical, inputs, campaign_seed, seed_index, noise_key
+  pipeline::AnalysisSpec analysis;  // values, canonical, ..., truth_key; no bulk outputs requested
   std::vector<std::string> estimators;
+  std::string parameters;  // canonical parameter text of the resolved inputs
   pipeline::Key task_key;  // includes p.name() and p.result_version()
 };
 

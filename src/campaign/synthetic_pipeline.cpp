@@ -196,6 +196,7 @@ SyntheticPipeline::SyntheticPipeline() {
        "TEST: make analyse() throw or return NaN",
        std::string("none")},
   };
+  for (KeySpec& k : keys_) k.truth = k.path == "ttl.mode" || k.path == "ttl.level";
 }
 
 std::string SyntheticPipeline::result_version() const {
@@ -251,7 +252,7 @@ pipeline::TaskResult SyntheticPipeline::analyse(const Simulation& simulation,
   Eigen::VectorXd c(static_cast<Eigen::Index>(pipeline::n_coefficients));
   for (std::size_t i = 0; i < pipeline::n_coefficients; ++i) {
     c(static_cast<Eigen::Index>(i)) =
-        text(v, "ttl.mode") == "equal" ? level : level * uniform_pm1(spec.variant_key, stream_ttl, i);
+        text(v, "ttl.mode") == "equal" ? level : level * uniform_pm1(spec.truth_key, stream_ttl, i);
     r.c_true[i] = c(static_cast<Eigen::Index>(i));
   }
   const Eigen::VectorXd y = sim.s0 + sim.a * c;

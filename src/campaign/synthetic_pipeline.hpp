@@ -21,6 +21,8 @@ class SyntheticPipeline final : public TaskPipeline {
   // tests can play a result-affecting code change.
   std::string result_version() const override;
   const std::vector<pipeline::KeySpec>& keys() const override { return keys_; }
+  // It reads no files.
+  pipeline::ResolvedInputs resolve_inputs(const pipeline::Scenario&) const override { return {}; }
   std::unique_ptr<Simulation> simulate(const pipeline::SimSpec& spec,
                                        const pipeline::Deadline& deadline) const override;
   pipeline::TaskResult analyse(const Simulation& sim, const pipeline::AnalysisSpec& spec,

@@ -104,8 +104,7 @@ void print_status(const std::string& results_path, bool json, std::ostream& out)
   const auto& last = jc.runs.back();
   const CampaignSpec spec = parse_campaign_spec(last.at("spec_text").get<std::string>(),
                                                 journal_path(results_path) + " (recorded spec)");
-  const std::string version = last.at("result_version").get<std::string>();
-  const Plan plan = make_plan(spec, &version);
+  const Plan plan = recorded_plan(spec, last, journal_path(results_path));
   const bool running = lock_is_held(results_path);
   const bool ended = !jc.ends.empty() && jc.ends.back().at("run") == last.at("run");
 

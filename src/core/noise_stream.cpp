@@ -23,7 +23,7 @@ NoiseStream NoiseStream::substream(std::string_view suffix) const {
 NoiseStream::Words NoiseStream::philox(std::uint64_t block, std::uint64_t domain) const {
   r123::Philox4x64 rng;  // Philox4x64-10
   const r123::Philox4x64::ctr_type ctr = {{block, name_hash_, domain, 0}};
-  const r123::Philox4x64::key_type key = {{key_.campaign_seed, key_.task_key}};
+  const r123::Philox4x64::key_type key = {{key_.word0, key_.word1}};
   const auto out = rng(ctr, key);
   return {out[0], out[1], out[2], out[3]};
 }

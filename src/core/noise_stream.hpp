@@ -1,13 +1,14 @@
 #pragma once
 // Counter-based noise streams (DESIGN.md, Conventions: Randomness).
 //
-// A stream is identified by (campaign seed, task key, stream name). Draw k of a stream is a pure
-// function of that identity and of k: Random123 Philox4x64-10 with
-//   key     = {campaign_seed, task_key}
+// A stream is identified by (key, stream name), the key being two 64-bit words (a task's noise or
+// truth key: the first 128 bits of its SHA-256, docs/campaign-spec.md "Keys"). Draw k of a stream is a
+// pure function of that identity and of k: Random123 Philox4x64-10 with
+//   key     = {word0, word1}
 //   counter = {k / 4, fnv1a64(stream name), domain, 0}   domain 0: uniforms, 1: Gaussians
 // and word k % 4 of the 4×64-bit output block (uniforms), or component k % 2 of the Box–Muller
 // pair made from words 2·((k % 4)/2) and 2·((k % 4)/2) + 1 (Gaussians). The stream name lives in
-// the counter rather than in the 128-bit key so that distinct (seed, task, name) never share a
+// the counter rather than in the 128-bit key so that distinct (key, name) never share a
 // Philox input (192 bits of identity do not fit in 128 key bits). The numbers of a stream thus
 // never depend on other streams, on the order streams are drawn in, or on which rank draws them.
 // uniform() and gaussian() share one draw index (position()), but their domains are disjoint, so a
@@ -30,9 +31,13 @@ constexpr std::uint64_t fnv1a64(std::string_view s, std::uint64_t h = 0xcbf29ce4
 }
 
 struct NoiseKey {
-  std::uint64_t campaign_seed = 0;
-  std::uint64_t task_key = 0;
+  std::uint64_t word0 = 0;
+  std::uint64_t word1 = 0;
 };
+
+// Names the generator family of every stream; stored with every result (a change of generator
+// changes every realisation, and campaigns refuse to pool results of different generators).
+inline constexpr const char* noise_generator_id = "philox4x64-10+r123-boxmuller/fnv1a-stream-counter";
 
 class NoiseStream {
  public:

@@ -5,11 +5,13 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "core/data_roots.hpp"
 #include "core/error.hpp"
 
 namespace ttlsim {
@@ -120,12 +122,23 @@ class Section {
 }  // namespace
 
 Parameters load_parameters(const std::filesystem::path& path) {
-  const std::string file = path.string();
+  return parse_parameters(read_parameter_file(path), path.string());
+}
+
+std::string read_parameter_file(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path))
-    throw InputError(file + ": parameter file not found (or not a regular file)");
+    throw InputError(path.string() + ": parameter file not found (or not a regular file)");
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) throw InputError(path.string() + ": parameter file cannot be read");
+  return text.str();
+}
+
+Parameters parse_parameters(const std::string& text, const std::string& file) {
   toml::table root;
   try {
-    root = toml::parse_file(file);
+    root = toml::parse(text, file);
   } catch (const toml::parse_error& e) {
     std::ostringstream s;
     s << file << ": not a valid TOML file (line " << e.source().begin.line << ", column "
@@ -144,7 +157,7 @@ Parameters load_parameters(const std::filesystem::path& path) {
   }
 
   Parameters p;
-  p.source = path;
+  p.source = file;
 
   Section sc(root, "spacecraft", file);
   p.plant.spacecraft.mass = sc.positive("mass", "kg");
@@ -229,17 +242,11 @@ std::filesystem::path default_parameter_path() {
       throw InputError(std::string("TTLSIM_PARAMS=") + f + ": parameter file not found");
     return f;
   }
-  std::vector<std::filesystem::path> candidates;
-  if (const char* d = std::getenv("TTLSIM_SOURCE_DIR"))
-    candidates.push_back(std::filesystem::path(d) / "params" / "lisa.toml");
-  // This file is src/core/parameters.cpp of the source tree (CMake compiles it by absolute path).
-  candidates.push_back(std::filesystem::path(__FILE__).parent_path().parent_path().parent_path() / "params" /
-                       "lisa.toml");
-  for (const auto& c : candidates)
-    if (std::filesystem::is_regular_file(c)) return c;
-  std::string list;
-  for (const auto& c : candidates) list += (list.empty() ? "" : ", ") + c.string();
-  throw InputError("parameter file not found; looked at: " + list + " (set TTLSIM_PARAMS to the file)");
+  std::string tried;
+  const std::filesystem::path p = find_shipped(std::filesystem::path("params") / "lisa.toml", &tried);
+  if (p.empty())
+    throw InputError("parameter file not found; looked at: " + tried + " (set TTLSIM_PARAMS to the file)");
+  return p;
 }
 
 }  // namespace ttlsim

@@ -10,6 +10,7 @@
 // other unknown top-level key is an error.
 #include <Eigen/Core>
 #include <filesystem>
+#include <string>
 
 namespace ttlsim {
 
@@ -89,10 +90,13 @@ struct Parameters {
 
 // Reads and validates a parameter file; throws InputError (file, key, allowed range) on bad input.
 Parameters load_parameters(const std::filesystem::path& path);
+// The bytes of a parameter file (InputError when it is missing or unreadable).
+std::string read_parameter_file(const std::filesystem::path& path);
+// Validates parameter text read elsewhere; `file` names it in messages.
+Parameters parse_parameters(const std::string& text, const std::string& file);
 
-// The default parameter file: $TTLSIM_PARAMS if set (it must exist), else the first existing of
-// $TTLSIM_SOURCE_DIR/params/lisa.toml and params/lisa.toml of the source tree this library was built
-// from. Throws InputError listing the candidates when none exists.
+// The default parameter file: $TTLSIM_PARAMS if set (it must exist), else params/lisa.toml of the
+// installation or the source tree (core/data_roots.hpp). InputError listing the candidates otherwise.
 std::filesystem::path default_parameter_path();
 
 }  // namespace ttlsim

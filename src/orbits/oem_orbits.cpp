@@ -84,8 +84,19 @@ double seconds_between(const std::string& reference, const std::string& epoch) {
 }
 
 OemEphemeris read_oem(const std::string& path, const std::string& reference_epoch) {
-  std::ifstream in(path);
+  return parse_oem(read_oem_text(path), path, reference_epoch);
+}
+
+std::string read_oem_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("OEM file not found or unreadable: '" + path + "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+OemEphemeris parse_oem(const std::string& text, const std::string& path, const std::string& reference_epoch) {
+  std::istringstream in(text);
   OemEphemeris eph;
   eph.path = path;
   std::string line;
@@ -207,9 +218,17 @@ OemOrbits::OemOrbits(std::array<OemEphemeris, 3> eph, const OemOptions& options)
 
 OemOrbits OemOrbits::from_files(const std::array<std::string, 3>& paths, const OemOptions& options,
                                 const std::string& reference_epoch) {
-  return OemOrbits({read_oem(paths[0], reference_epoch), read_oem(paths[1], reference_epoch),
-                    read_oem(paths[2], reference_epoch)},
-                   options);
+  return from_texts({read_oem_text(paths[0]), read_oem_text(paths[1]), read_oem_text(paths[2])}, paths,
+                    options, reference_epoch);
+}
+
+OemOrbits OemOrbits::from_texts(const std::array<std::string, 3>& texts,
+                                const std::array<std::string, 3>& names, const OemOptions& options,
+                                const std::string& reference_epoch) {
+  return OemOrbits(
+      {parse_oem(texts[0], names[0], reference_epoch), parse_oem(texts[1], names[1], reference_epoch),
+       parse_oem(texts[2], names[2], reference_epoch)},
+      options);
 }
 
 std::string OemOrbits::description() const {

@@ -37,6 +37,10 @@ double seconds_between(const std::string& reference, const std::string& epoch);
 
 // Parse an OEM file; InputError naming the file, line and key on malformed content.
 OemEphemeris read_oem(const std::string& path, const std::string& reference_epoch = paper_t0_tcb);
+// The bytes of an OEM file, and the parse of such bytes read elsewhere (`path` names them in messages).
+std::string read_oem_text(const std::string& path);
+OemEphemeris parse_oem(const std::string& text, const std::string& path,
+                       const std::string& reference_epoch = paper_t0_tcb);
 
 enum class OemFrame { ecliptic, file };
 
@@ -51,6 +55,10 @@ class OemOrbits final : public GeometricLtt {
   // Ephemerides of spacecraft 1, 2, 3 (each needs TCB, centre SUN, frame EME2000 or ICRF).
   OemOrbits(std::array<OemEphemeris, 3> eph, const OemOptions& options = {});
   static OemOrbits from_files(const std::array<std::string, 3>& paths, const OemOptions& options = {},
+                              const std::string& reference_epoch = paper_t0_tcb);
+  // From the files' content read elsewhere; names label them (description(), messages).
+  static OemOrbits from_texts(const std::array<std::string, 3>& texts,
+                              const std::array<std::string, 3>& names, const OemOptions& options = {},
                               const std::string& reference_epoch = paper_t0_tcb);
 
   double t_begin() const override { return t_begin_; }

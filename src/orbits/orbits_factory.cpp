@@ -123,6 +123,8 @@ std::unique_ptr<Orbits> make_orbits(const OrbitsConfig& c) {
     OemOptions o;
     o.shapiro = c.shapiro;
     o.frame = c.oem_frame;
+    if (!c.oem_texts[0].empty())
+      return std::make_unique<OemOrbits>(OemOrbits::from_texts(c.oem_texts, c.oem_paths, o, c.oem_epoch));
     return std::make_unique<OemOrbits>(OemOrbits::from_files(c.oem_paths, o, c.oem_epoch));
   }
   throw InputError("orbits: unknown kind '" + c.kind +

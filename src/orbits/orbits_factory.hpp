@@ -34,6 +34,7 @@ struct OrbitsConfig {
   std::string path;                         // kind = lisa-orbits-file
   std::optional<double> epoch;              // kind = lisa-orbits-file: simulation time 0 [s]
   std::array<std::string, 3> oem_paths;     // kind = oem, spacecraft 1, 2, 3
+  std::array<std::string, 3> oem_texts;     // kind = oem: the files' content, when read elsewhere
   std::string oem_epoch = paper_t0_tcb;     // kind = oem: simulation time 0 (TCB)
   OemFrame oem_frame = OemFrame::ecliptic;  // kind = oem
   bool shapiro = false;                     // keplerian, oem

@@ -127,7 +127,7 @@ TaskResult analyse(const PreparedSimulation& sim, const AnalysisRequest& req, co
   deadline.check("analyse");
 
   const auto t_solve = SteadyClock::now();
-  const inference::Coefficients c_true = true_coefficients(a, req.campaign_seed, req.seed_index);
+  const inference::Coefficients c_true = true_coefficients(a, req.truth_key);
   std::copy(c_true.begin(), c_true.end(), r.c_true.begin());
   const inference::LinearModel& model = pf.problem.model;
   const inference::Projected s = pf.problem.readout.at(c_true);

@@ -57,7 +57,7 @@ class PreparedSimulation {
 
 struct AnalysisRequest {
   AnalysisConfig config;
-  std::uint64_t campaign_seed = 0, seed_index = 0;
+  NoiseKey truth_key;  // seeds random true coefficients (ttl.mode = "random")
   bool want_spectra = false, want_timeseries = false;
 };
 

@@ -1,6 +1,5 @@
 #include "pipeline/lisa_config.hpp"
 
-#include <charconv>
 #include <cmath>
 
 #include "core/error.hpp"
@@ -103,14 +102,10 @@ AnalysisConfig analysis_config(const Scenario& s) {
   return a;
 }
 
-inference::Coefficients true_coefficients(const AnalysisConfig& a, std::uint64_t campaign_seed,
-                                          std::uint64_t seed_index) {
+inference::Coefficients true_coefficients(const AnalysisConfig& a, NoiseKey truth_key) {
   if (a.ttl_mode == "equal") return inference::equal_coefficients(a.ttl_level);
   if (a.ttl_mode == "explicit") return inference::explicit_coefficients(a.ttl_values);
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, a.ttl_level);
-  return inference::random_coefficients(a.ttl_level, NoiseKey{campaign_seed, seed_index},
-                                        "uniform/" + std::string(buf, r.ptr));
+  return inference::random_coefficients(a.ttl_level, truth_key, "ttl.truth");
 }
 
 }  // namespace ttlsim::pipeline

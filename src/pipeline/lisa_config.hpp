@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/noise_stream.hpp"
 #include "inference/coefficients.hpp"
 #include "inference/filtering.hpp"
 #include "pipeline/task_spec.hpp"
@@ -57,10 +58,10 @@ struct AnalysisConfig {
 SimConfig sim_config(const Scenario& s);
 AnalysisConfig analysis_config(const Scenario& s);
 
-// The true coefficients of a variant: equal, explicit, or uniform in ±level from the analysis
-// stream keyed by (campaign seed, seed index) — shared by every variant with the same TTL keys,
-// so estimators and filters are compared on the same draw, and never a simulation noise stream.
-inference::Coefficients true_coefficients(const AnalysisConfig& a, std::uint64_t campaign_seed,
-                                          std::uint64_t seed_index);
+// The true coefficients of a variant: equal, explicit, or uniform in ±level from the stream
+// "analysis/ttl-coefficients/ttl.truth" of the truth key (AnalysisSpec::truth_key: campaign seed, seed index,
+// ttl.mode and ttl.level only), so estimators and filters are compared on the same draw, and never a noise
+// stream.
+inference::Coefficients true_coefficients(const AnalysisConfig& a, NoiseKey truth_key);
 
 }  // namespace ttlsim::pipeline

@@ -78,14 +78,17 @@ std::vector<KeySpec> make_keys() {
       boolean("noise.test_mass", sim, true, "test-mass acceleration noise"),
       choice("orbits", sim, {"keplerian", "esa-trailing", "static"}, "keplerian",
              "orbits: analytic Keplerian, the ESA trailing OEM files the paper used, or a rigid triangle"),
-      other("orbits_dir", Kind::string, Axis::simulation, std::string(), -inf, {},
-            "folder of the ESA trailing OEM files (\"\": $TTLSIM_ORBITS_DIR, else "
-            "../shared/data/orbits/esa-crema-2p0-trailing beside the source tree)",
-            std::string()),
+      other(
+          "orbits_dir", Kind::string, Axis::simulation, std::string(), -inf, {},
+          "folder of the ESA trailing OEM files (\"\": $TTLSIM_ORBITS_DIR, else the shipped "
+          "data/orbits/esa-crema-2p0-trailing); a location: the files' content enters the keys, not the path",
+          std::string()),
       number("orbit_step", sim, "s", 0, 1e5, 600.0, "node spacing of the orbital quantities in the EOM",
              true),
       other("params", Kind::string, Axis::simulation, std::string(), -inf, {},
-            "parameter file (\"\": params/lisa.toml of the source tree or $TTLSIM_PARAMS)", std::string()),
+            "parameter file (\"\": $TTLSIM_PARAMS, else the shipped params/lisa.toml); a location: the "
+            "file's content enters the keys, not the path",
+            std::string()),
       boolean("dynamics.tm_coupling", sim, true,
               "Results: Exp. 2: TM EOM terms −Σf_B/m_B and −ω̇ × r_H/B (false: the TMs do not see the "
               "spacecraft's force and angular acceleration; overrides params [test_mass] coupling)"),
@@ -129,6 +132,11 @@ std::vector<KeySpec> make_keys() {
       choice("basis", ana, {"xyz", "aet"}, "xyz", "TDI channels stacked in the fit"),
       number("spectra.navg", ana, "", 1, 1000, 5.0, "Welch N_avg of stored spectra (Nuttall4)"),
   };
+  for (KeySpec& key : k) {
+    if (key.path == "orbits_dir" || key.path == "params") key.role = Role::location;
+    if (key.path == "orbit_step") key.role = Role::numerics;
+    key.truth = key.path == "ttl.mode" || key.path == "ttl.level";
+  }
   return k;
 }
 

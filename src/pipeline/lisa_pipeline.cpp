@@ -4,6 +4,7 @@
 #include <tuple>
 
 #include "pipeline/analyse.hpp"
+#include "pipeline/inputs.hpp"
 #include "pipeline/lisa_config.hpp"
 #include "pipeline/lisa_keys.hpp"
 
@@ -43,24 +44,29 @@ auto fit_identity(const AnalysisConfig& a) {
 
 }  // namespace
 
-// Bump whenever a code change alters any result (part of every task key).
-std::string LisaPipeline::result_version() const { return "lisa-1"; }
+// Bump whenever a code change alters any stored result bit (part of every task key; the rule and the
+// test that enforces it: docs/campaign-spec.md, "Result version").
+std::string LisaPipeline::result_version() const { return "lisa-2"; }
 
 const std::vector<KeySpec>& LisaPipeline::keys() const { return lisa_keys(); }
 
 NoiseKey generator_key(const Key& noise_key) { return NoiseKey{noise_key.word(0), noise_key.word(1)}; }
 
+ResolvedInputs LisaPipeline::resolve_inputs(const Scenario& simulation) const {
+  return pipeline::resolve_inputs(sim_config(simulation));
+}
+
 std::unique_ptr<Simulation> LisaPipeline::simulate(const SimSpec& spec, const Deadline& deadline) const {
+  if (!spec.inputs) throw InputError("LISA pipeline: simulate() needs the resolved inputs of its scenario");
   return std::make_unique<LisaSimulation>(
-      pipeline::simulate(sim_config(spec.values), generator_key(spec.noise_key), deadline));
+      pipeline::simulate(sim_config(spec.values), *spec.inputs, generator_key(spec.noise_key), deadline));
 }
 
 TaskResult LisaPipeline::analyse(const Simulation& sim, const AnalysisSpec& spec,
                                  const Deadline& deadline) const {
   AnalysisRequest req;
   req.config = analysis_config(spec.values);
-  req.campaign_seed = spec.campaign_seed;
-  req.seed_index = spec.seed_index;
+  req.truth_key = generator_key(spec.truth_key);
   req.want_spectra = spec.want_spectra;
   req.want_timeseries = spec.want_timeseries;
   return pipeline::analyse(dynamic_cast<const LisaSimulation&>(sim).prepared, req, deadline);

@@ -12,6 +12,7 @@ class LisaPipeline final : public TaskPipeline {
   std::string name() const override { return "lisa"; }
   std::string result_version() const override;
   const std::vector<KeySpec>& keys() const override;
+  ResolvedInputs resolve_inputs(const Scenario& simulation) const override;
   std::unique_ptr<Simulation> simulate(const SimSpec& spec, const Deadline& deadline) const override;
   TaskResult analyse(const Simulation& sim, const AnalysisSpec& spec,
                      const Deadline& deadline) const override;
@@ -21,7 +22,7 @@ class LisaPipeline final : public TaskPipeline {
   double peak_memory_bytes(const Scenario& simulation) const override;
 };
 
-// The noise key of the generators from a task's 256-bit noise key (its first two words).
+// The generators' key from a task's 256-bit noise or truth key (its first two words).
 NoiseKey generator_key(const Key& noise_key);
 
 }  // namespace ttlsim::pipeline

@@ -11,15 +11,11 @@
 #include "core/error.hpp"
 #include "core/parameters.hpp"
 #include "core/stopwatch.hpp"
-#include "orbits/orbits_factory.hpp"
+#include "pipeline/inputs.hpp"
 
 namespace ttlsim::pipeline {
 
 namespace {
-
-constexpr const char* esa_files[3] = {"trajectory_out_mida-20deg_cw_sg-2nmss_may_launch_lisa1.oem",
-                                      "trajectory_out_mida-20deg_cw_sg-2nmss_may_launch_lisa2.oem",
-                                      "trajectory_out_mida-20deg_cw_sg-2nmss_may_launch_lisa3.oem"};
 
 // TTL path-length rates of the instrument's slots [m/s]: TTL_rx,ij = C^Rx_ij·α̇_ij of the
 // receiving MOSA, TTL_tx,ij = C^Tx_ij·α̇_ij of the transmitting one (Methods: TTL).
@@ -49,20 +45,6 @@ struct BakedTtl {
 
 }  // namespace
 
-orbits::OrbitsConfig orbits_config(const SimConfig& cfg) {
-  orbits::OrbitsConfig o;
-  if (cfg.orbits == "keplerian") {
-    o.kind = "keplerian";
-  } else if (cfg.orbits == "static") {
-    o.kind = "static";
-  } else {
-    o.kind = "oem";
-    const std::filesystem::path dir = esa_orbits_dir(cfg);
-    for (int i = 0; i < 3; ++i) o.oem_paths[static_cast<std::size_t>(i)] = (dir / esa_files[i]).string();
-  }
-  return o;
-}
-
 closedloop::ManeuverConfig maneuver_config(const ManeuverKeys& k) {
   closedloop::ManeuverConfig m;
   m.type = closedloop::maneuver_type(k.type, "maneuver.type");
@@ -83,40 +65,11 @@ inference::FitWindow maneuver_window(const SimulationData& d) {
   return inference::FitWindow{t0, t1};
 }
 
-std::filesystem::path esa_orbits_dir(const SimConfig& cfg) {
-  std::vector<std::filesystem::path> candidates;
-  if (!cfg.orbits_dir.empty()) {
-    candidates.push_back(cfg.orbits_dir);
-  } else {
-    if (const char* env = std::getenv("TTLSIM_ORBITS_DIR")) candidates.emplace_back(env);
-    const std::filesystem::path sub = std::filesystem::path("data") / "orbits" / "esa-crema-2p0-trailing";
-    if (const char* shared = std::getenv("TTLSIM_SHARED_DIR")) candidates.push_back(shared / sub);
-    // This file is src/pipeline/simulate.cpp of the source tree; the shared data sits beside it.
-    candidates.push_back(
-        std::filesystem::path(__FILE__).parent_path().parent_path().parent_path().parent_path() / "shared" /
-        sub);
-  }
-  std::string tried;
-  for (const auto& dir : candidates) {
-    bool all = true;
-    for (const char* f : esa_files) all = all && std::filesystem::exists(dir / f);
-    if (all) return dir;
-    tried += (tried.empty() ? "" : ", ") + dir.string();
-  }
-  throw InputError("orbits = \"esa-trailing\": the three ESA OEM files (" + std::string(esa_files[0]) +
-                   ", …) are not in " + tried + " (set orbits_dir or $TTLSIM_ORBITS_DIR)");
-}
-
-SimulationData simulate(const SimConfig& cfg, NoiseKey key, const Deadline& deadline,
-                        const Progress& progress, const inference::Coefficients* baked) {
-  SimulationData out;
-  out.config = cfg;
-  const auto t_setup = SteadyClock::now();
-  const std::filesystem::path params_file = cfg.params.empty() ? default_parameter_path() : cfg.params;
-
+closedloop::ConstellationConfig constellation_config(const SimConfig& cfg, const ResolvedInputs& in,
+                                                     NoiseKey key) {
   closedloop::ConstellationConfig cc;
-  cc.params = load_parameters(params_file);
-  cc.dfacs = control::load_dfacs(params_file);
+  cc.params = parameters_of(in);
+  cc.dfacs = dfacs_of(in);
   cc.params.sensing.dws_eta = cc.params.sensing.dws_phi = cfg.dws_noise;
   cc.params.plant.test_mass.coupling = cfg.tm_coupling;
   cc.noise = cfg.dfacs_noise;
@@ -125,7 +78,11 @@ SimulationData simulate(const SimConfig& cfg, NoiseKey key, const Deadline& dead
   cc.pi3_ttl_rates = cfg.breathing_pi3;
   cc.key = key;
   cc.adc_taps = instrument::default_adc_taps(constants::fs_physics);
+  return cc;
+}
 
+instrument::InstrumentConfig instrument_config(const SimConfig& cfg,
+                                               const closedloop::ConstellationConfig& cc) {
   instrument::InstrumentConfig ic;
   ic.levels = cc.params.instrument;
   ic.noises.laser = cfg.laser;
@@ -133,10 +90,24 @@ SimulationData simulate(const SimConfig& cfg, NoiseKey key, const Deadline& dead
   ic.noises.backlink = cfg.backlink;
   ic.noises.test_mass = cfg.test_mass;
   ic.adc_taps = cc.adc_taps;
+  return ic;
+}
 
-  const TimeGrid grid{0.0, 1.0 / constants::fs_physics,
-                      static_cast<std::size_t>(std::llround(cfg.duration * constants::fs_physics))};
-  const auto orbits = orbits::make_orbits(orbits_config(cfg), grid.t0, grid.t_end() + 60.0);
+TimeGrid physics_grid(const SimConfig& cfg) {
+  return TimeGrid{0.0, 1.0 / constants::fs_physics,
+                  static_cast<std::size_t>(std::llround(cfg.duration * constants::fs_physics))};
+}
+
+SimulationData simulate(const SimConfig& cfg, const ResolvedInputs& inputs, NoiseKey key,
+                        const Deadline& deadline, const Progress& progress,
+                        const inference::Coefficients* baked) {
+  SimulationData out;
+  out.config = cfg;
+  const auto t_setup = SteadyClock::now();
+  const closedloop::ConstellationConfig cc = constellation_config(cfg, inputs, key);
+  const instrument::InstrumentConfig ic = instrument_config(cfg, cc);
+  const TimeGrid grid = physics_grid(cfg);
+  const auto orbits = orbits_of(cfg, inputs, grid.t0, grid.t_end() + 60.0);
   out.orbits_description = orbits->description();
 
   closedloop::Constellation loop(*orbits, grid, cc);

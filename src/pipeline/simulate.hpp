@@ -1,5 +1,5 @@
 #pragma once
-// simulate(SimConfig, key) → SimulationData (DESIGN.md data flow; issue 6 item 6): the closed loop
+// simulate(SimConfig, key) → SimulationData (docs/architecture.md, data flow): the closed loop
 // of the three spacecraft at 16 Hz (closedloop::Constellation) feeds, block by block, the
 // instrument's slots (instrument::BeatnoteSimulator: optical-bench and test-mass velocities, the
 // drag-free residual motion), both through the same ADC to 4 Hz. The beatnotes carry no TTL: the
@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "closedloop/constellation.hpp"
 #include "closedloop/maneuver.hpp"
 #include "closedloop/sim_products.hpp"
 #include "core/noise_stream.hpp"
@@ -36,18 +37,23 @@ struct SimulationData {
 // Fraction of the physics samples done, called every simulated 600 s.
 using Progress = std::function<void(double fraction)>;
 
-SimulationData simulate(const SimConfig& cfg, NoiseKey key, const Deadline& deadline = {},
-                        const Progress& progress = {}, const inference::Coefficients* baked = nullptr);
+// inputs: the resolved parameter and orbit content of cfg (pipeline/inputs.hpp); key: the noise key.
+SimulationData simulate(const SimConfig& cfg, const ResolvedInputs& inputs, NoiseKey key,
+                        const Deadline& deadline = {}, const Progress& progress = {},
+                        const inference::Coefficients* baked = nullptr);
+
+// The closed loop's and the instrument's configuration and the 16 Hz physics grid of a simulation:
+// what simulate() runs, and what the staging commands (`ttlsim simulate`, `ttlsim instrument`) run
+// stage by stage, so a seed draws the same noise in each of them.
+closedloop::ConstellationConfig constellation_config(const SimConfig& cfg, const ResolvedInputs& in,
+                                                     NoiseKey key);
+instrument::InstrumentConfig instrument_config(const SimConfig& cfg,
+                                               const closedloop::ConstellationConfig& cc);
+TimeGrid physics_grid(const SimConfig& cfg);
 
 // The closed loop's maneuver from the scenario keys (InputError naming maneuver.<key>).
 closedloop::ManeuverConfig maneuver_config(const ManeuverKeys& k);
-// Default fit window of a maneuver run (issue 7 item 3), in output time.
+// Default fit window of a maneuver run, in output time.
 inference::FitWindow maneuver_window(const SimulationData& d);
-
-// The orbits folder of orbits = "esa-trailing" (orbits_dir, $TTLSIM_ORBITS_DIR, or the shared data
-// beside the source tree); InputError naming the candidates when the three OEM files are missing.
-std::filesystem::path esa_orbits_dir(const SimConfig& cfg);
-// The orbits of cfg.orbits (keplerian, static, or the ESA trailing OEM files of esa_orbits_dir).
-orbits::OrbitsConfig orbits_config(const SimConfig& cfg);
 
 }  // namespace ttlsim::pipeline

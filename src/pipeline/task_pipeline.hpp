@@ -37,6 +37,11 @@ class TaskPipeline {
   // Every scenario key the pipeline accepts, with its axis, units, range and default.
   virtual const std::vector<KeySpec>& keys() const = 0;
 
+  // Reads what a simulation part names besides its keys (parameter file, orbit files) and checks
+  // that it parses: called once per distinct simulation at plan time, on rank 0 only (InputError
+  // naming the file and key otherwise). Everything simulate() reads comes from the result.
+  virtual ResolvedInputs resolve_inputs(const Scenario& simulation) const = 0;
+
   virtual std::unique_ptr<Simulation> simulate(const SimSpec& spec, const Deadline& deadline) const = 0;
   virtual TaskResult analyse(const Simulation& sim, const AnalysisSpec& spec,
                              const Deadline& deadline) const = 0;

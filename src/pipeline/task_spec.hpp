@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -29,6 +30,11 @@ using Value = std::variant<bool, double, std::string, std::vector<double>, std::
 using Scenario = std::map<std::string, Value>;
 
 enum class Axis { simulation, analysis };
+// What a key's value means for a task's identity (docs/campaign-spec.md, "Keys"):
+//   physical — enters every key; numerics — a numerical method's choice (integrator, node spacing):
+//   enters the task key but not the noise key, so a seed draws the same noise whichever method runs
+//   it; location — where an input file is: enters no key (the file's content does, see ResolvedInputs).
+enum class Role { physical, numerics, location };
 enum class Kind { boolean, number, string, number_list, string_list };
 
 // One config key a pipeline accepts. The campaign rejects keys that no KeySpec declares and
@@ -44,6 +50,8 @@ struct KeySpec {
   std::vector<std::string> choices;  // allowed strings (empty: any)
   std::string doc;                   // one line for `ttlsim campaign keys` and the docs
   Value default_value;               // used when neither base nor grid sets the key
+  Role role = Role::physical;
+  bool truth = false;  // an analysis key the true coefficients depend on (enters the truth key)
 };
 
 // A 256-bit key (SHA-256 digest). word(0), word(1) (little-endian 64-bit words of the first 16
@@ -96,27 +104,40 @@ class Deadline {
   double seconds_ = 0;
 };
 
-// Input of simulate(): the simulation keys only. noise_key seeds every noise stream (DESIGN.md,
-// Randomness): it is SHA-256 of the simulation part's canonical text, the campaign seed and the
-// seed index, so no analysis setting can change the noise.
+// The inputs a simulation reads besides its keys (parameter file, orbit files), resolved once at
+// plan time: simulate() reads `content` instead of any file, so every rank uses exactly what rank 0
+// read, and `identity` (by name, e.g. "parameters", "orbits") enters every key by its SHA-256, so a
+// task's keys follow the content and never the path it was read from.
+struct ResolvedInputs {
+  std::map<std::string, std::string> content;
+  std::map<std::string, std::string> identity;
+  std::string parameters;  // canonical parameter text (provenance; what a refused resume compares)
+  friend bool operator==(const ResolvedInputs&, const ResolvedInputs&) = default;
+};
+
+// Input of simulate(): the simulation keys only. noise_key seeds every noise stream: SHA-256 of the
+// campaign seed, the seed index, the physical simulation keys and the input identities
+// (campaign/plan.hpp), so no analysis setting, path or numerical method can change the noise.
 struct SimSpec {
   Scenario values;
   std::string canonical;  // canonical text of `values`
+  std::shared_ptr<const ResolvedInputs> inputs;
   std::uint64_t campaign_seed = 0;
   std::uint64_t seed_index = 0;
   Key noise_key;
   int attempt = 1;  // 1 for the first try, 2 for the first retry, ...
 };
 
-// Input of analyse(): the analysis keys of one variant. variant_key seeds the analysis-side
-// draws (e.g. random TTL coefficients): SHA-256 of the analysis canonical text, the campaign seed
-// and the seed index — never a simulation noise stream.
+// Input of analyse(): the analysis keys of one variant. truth_key seeds the analysis-side draws
+// (random true TTL coefficients, each use with its own stream name): SHA-256 of the campaign seed,
+// the seed index and the truth keys only (KeySpec::truth), so estimators, λ, filter, basis and window
+// never change the truth — and never a simulation noise stream.
 struct AnalysisSpec {
   Scenario values;
   std::string canonical;
   std::uint64_t campaign_seed = 0;
   std::uint64_t seed_index = 0;
-  Key variant_key;
+  Key truth_key;
   int attempt = 1;  // 1 for the first try, 2 for the first retry, ...
   // Bulk outputs the campaign stores for this task (storage.spectra_seeds/timeseries_seeds):
   // TaskResult::spectra and TaskResult::timeseries stay empty unless asked for.

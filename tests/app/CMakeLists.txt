@@ -54,3 +54,8 @@ add_test(NAME app_cli_orbits COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR
                                      ${CMAKE_CURRENT_BINARY_DIR}/cli_orbits)
 set_tests_properties(app_cli_orbits PROPERTIES LABELS unit TIMEOUT 60
   ENVIRONMENT "TTLSIM_SHARED_DIR=${TTLSIM_SHARED_DIR}")
+
+# An installed binary finds its parameters and data under its prefix.
+add_test(NAME app_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                                  ${CMAKE_CURRENT_BINARY_DIR}/install)
+set_tests_properties(app_install PROPERTIES LABELS integration TIMEOUT 60)

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "campaign/campaign_spec.hpp"
+#include "campaign/canonical.hpp"
 #include "campaign/plan.hpp"
 #include "campaign/sha256.hpp"
 #include "campaign/single_task.hpp"
@@ -29,7 +30,7 @@ void expect_same_task(const campaign::SingleTask& t, const campaign::Plan& plan,
   const auto ana = plan.analysis_spec(pt, 1);
   EXPECT_EQ(t.task_key.hex(), pt.task_key.hex());
   EXPECT_EQ(t.sim.noise_key.hex(), pt.noise_key.hex());
-  EXPECT_EQ(t.analysis.variant_key.hex(), pt.variant_key.hex());
+  EXPECT_EQ(t.analysis.truth_key.hex(), pt.truth_key.hex());
   EXPECT_EQ(t.sim.canonical, sim.canonical);
   EXPECT_EQ(t.analysis.canonical, ana.canonical);
   EXPECT_EQ(t.sim.values, sim.values);
@@ -114,11 +115,19 @@ TEST(SingleTask, KeysFollowTheDocumentedFormulas) {
       "maneuver.type=\"none\"\nsynthetic.fail_simulate=\"none\"\nsynthetic.samples=2.4e+01\n"
       "synthetic.sleep=0e+00\n";
   EXPECT_EQ(t.sim.canonical, sim_text);
+  // The synthetic pipeline reads no files, so no input digests follow the keys.
   EXPECT_EQ(t.sim.noise_key.hex(),
-            campaign::sha256("ttlsim-noise-v1\ncampaign_seed=9\nseed_index=4\n" + sim_text).hex());
-  EXPECT_EQ(
-      t.analysis.variant_key.hex(),
-      campaign::sha256("ttlsim-variant-v1\ncampaign_seed=9\nseed_index=4\n" + t.analysis.canonical).hex());
+            campaign::sha256("ttlsim-noise-v2\ncampaign_seed=9\nseed_index=4\n" + sim_text).hex());
+  EXPECT_EQ(t.analysis.truth_key.hex(), campaign::sha256("ttlsim-truth-v1\ncampaign_seed=9\nseed_index=4\n"
+                                                         "ttl.level=2.3e-02\nttl.mode=\"equal\"\n")
+                                            .hex());
+  pipeline::Scenario all = t.sim.values;
+  for (const auto& [k, v] : t.analysis.values) all[k] = v;
+  EXPECT_EQ(t.task_key.hex(),
+            campaign::sha256("ttlsim-task-v2\ncampaign_seed=9\nseed_index=4\npipeline=synthetic\n"
+                             "result_version=" +
+                             synthetic().result_version() + "\n" + campaign::canonical_text(all))
+                .hex());
   EXPECT_EQ(t.estimators, std::vector<std::string>{"ls"});
   EXPECT_FALSE(t.analysis.want_spectra);
   EXPECT_FALSE(t.analysis.want_timeseries);

@@ -126,7 +126,7 @@ TEST(CampaignPlan, NoiseKeyIgnoresAnalysisSettingsTaskKeyDoesNot) {
   for (std::size_t t = 0; t < a.tasks.size(); ++t) {
     EXPECT_EQ(a.tasks[t].noise_key, b.tasks[t].noise_key);
     EXPECT_FALSE(a.tasks[t].task_key == b.tasks[t].task_key);
-    EXPECT_FALSE(a.tasks[t].variant_key == b.tasks[t].variant_key);
+    EXPECT_FALSE(a.tasks[t].truth_key == b.tasks[t].truth_key);
     EXPECT_FALSE(a.tasks[t].noise_key == c.tasks[t].noise_key);
     // 0.01 and 1e-2 are the same number, so the same task.
     EXPECT_EQ(a.tasks[t].task_key, a2.tasks[t].task_key);
@@ -134,6 +134,26 @@ TEST(CampaignPlan, NoiseKeyIgnoresAnalysisSettingsTaskKeyDoesNot) {
   // Seeds differ in every key.
   EXPECT_FALSE(a.tasks[0].noise_key == a.tasks[1].noise_key);
   EXPECT_FALSE(a.tasks[0].task_key == a.tasks[1].task_key);
+}
+
+TEST(CampaignPlan, TruthKeyDependsOnlyOnSeedsModeAndLevel) {
+  auto plan_for = [](const std::string& extra) {
+    return campaign::make_plan(
+        parse_campaign_spec(std::string(header) + "[base]\nttl.mode = \"random\"\n" + extra, "spec.toml"));
+  };
+  const auto a = plan_for("ttl.level = 0.01\n");
+  const auto estimators = plan_for("ttl.level = 0.01\nestimators = [\"ls\", \"tikhonov-fixed\"]\n");
+  const auto lambda = plan_for("ttl.level = 0.01\ntikhonov.lambda = 0.5\n");
+  const auto noise = plan_for("ttl.level = 0.01\ndws_noise = 1e-10\n");
+  const auto level = plan_for("ttl.level = 0.02\n");
+  for (std::size_t t = 0; t < a.tasks.size(); ++t) {
+    EXPECT_EQ(a.tasks[t].truth_key, estimators.tasks[t].truth_key);
+    EXPECT_EQ(a.tasks[t].truth_key, lambda.tasks[t].truth_key);
+    EXPECT_EQ(a.tasks[t].truth_key, noise.tasks[t].truth_key);
+    EXPECT_FALSE(a.tasks[t].truth_key == level.tasks[t].truth_key);
+    EXPECT_FALSE(a.tasks[t].truth_key == a.tasks[t].noise_key);
+  }
+  EXPECT_FALSE(a.tasks[0].truth_key == a.tasks[1].truth_key);
 }
 
 TEST(CampaignPlan, LongestFirst) {

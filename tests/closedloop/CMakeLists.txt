@@ -6,8 +6,6 @@ ttlsim_test(NAME closedloop_constellation SOURCES test_constellation.cpp
 # The 1e5 s three-spacecraft run against the paper's Results: Jitter Shapes (~1 min CPU).
 ttlsim_test(NAME closedloop_jitter_shapes SOURCES test_jitter_shapes.cpp
             DEPS ttlsim::closedloop ttlsim::instrument ttlsim::dsp LABELS integration TIMEOUT 900)
-ttlsim_test(NAME closedloop_simulation_config SOURCES test_simulation_config.cpp DEPS ttlsim::closedloop
-            LABELS unit TIMEOUT 30)
 add_test(NAME closedloop_cli_simulate COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_simulate.py
                                               $<TARGET_FILE:ttlsim> ${CMAKE_CURRENT_BINARY_DIR}/cli_simulate)
 set_tests_properties(closedloop_cli_simulate PROPERTIES LABELS unit TIMEOUT 120

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""`ttlsim simulate` end to end (issue 5 item 4): layout of /timeseries and /spectra, units, grid
-attributes, seed determinism through the CLI, --set overrides and a config error naming the key.
+"""`ttlsim simulate` end to end: layout of /timeseries and /spectra, units, grid attributes, seed
+determinism through the CLI, --set overrides, a scenario file with analysis keys, and a config error
+naming the key.
 Usage: cli_simulate.py <ttlsim binary> <work dir>"""
 import os
 import subprocess
@@ -13,7 +14,7 @@ ttlsim, work = sys.argv[1], sys.argv[2]
 os.makedirs(work, exist_ok=True)
 cfg = os.path.join(work, "sim.toml")
 with open(cfg, "w") as f:
-    f.write('duration = 120.0\n[orbits]\nkind = "keplerian"\n')
+    f.write('duration = 120.0\norbits = "keplerian"\n[ttl]\nlevel = 0.01  # an analysis key: accepted, unused\n')
 
 
 def run(out, *extra, check=True):
@@ -24,7 +25,7 @@ def run(out, *extra, check=True):
 run("a.h5", "--seed", "4")
 run("b.h5", "--seed", "4")
 run("c.h5", "--seed", "5")
-run("z.h5", "--seed", "4", "--set", "dws_noise=0", "--set", "spectra_navg=2")
+run("z.h5", "--seed", "4", "--set", "dws_noise=0", "--set", "spectra.navg=2")
 
 mosas = ["12", "13", "23", "21", "31", "32"]
 names = []
@@ -56,5 +57,6 @@ with h5py.File(os.path.join(work, "a.h5")) as a, h5py.File(os.path.join(work, "b
     assert z["spectra"].attrs["navg"] == 2
 
 r = run("e.h5", "--set", "orbits.bogus=1", check=False)
-assert r.returncode != 0 and "bogus" in r.stderr, r.stderr
+assert r.returncode == 2 and "bogus" in r.stderr, r.stderr
+assert not os.path.exists(os.path.join(work, "e.h5")), "a refused config writes no file"
 print("cli_simulate: OK")

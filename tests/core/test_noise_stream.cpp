@@ -74,11 +74,11 @@ TEST(NoiseStream, SameKeySameNumbers) {
 
 TEST(NoiseStream, SeedTaskAndNameAllChangeTheNumbers) {
   const double ref = NoiseStream(golden_key, "x").gaussian();
-  EXPECT_NE(NoiseStream(NoiseKey{golden_key.campaign_seed + 1, golden_key.task_key}, "x").gaussian(), ref);
-  EXPECT_NE(NoiseStream(NoiseKey{golden_key.campaign_seed, golden_key.task_key + 1}, "x").gaussian(), ref);
+  EXPECT_NE(NoiseStream(NoiseKey{golden_key.word0 + 1, golden_key.word1}, "x").gaussian(), ref);
+  EXPECT_NE(NoiseStream(NoiseKey{golden_key.word0, golden_key.word1 + 1}, "x").gaussian(), ref);
   EXPECT_NE(NoiseStream(golden_key, "y").gaussian(), ref);
   // Seed and task key are not interchangeable.
-  EXPECT_NE(NoiseStream(NoiseKey{golden_key.task_key, golden_key.campaign_seed}, "x").gaussian(), ref);
+  EXPECT_NE(NoiseStream(NoiseKey{golden_key.word1, golden_key.word0}, "x").gaussian(), ref);
 }
 
 TEST(NoiseStream, NumbersDoNotDependOnOtherStreamsOrDrawOrder) {
@@ -125,10 +125,10 @@ TEST(NoiseStream, DifferentStreamsAreUncorrelated) {
   const double bound = 5.0 / std::sqrt(static_cast<double>(n));
   const std::vector<double> ref = gaussians(NoiseStream(golden_key, "laser/12"), n);
   const NoiseStream others[] = {
-      NoiseStream(golden_key, "laser/13"),                                 // neighbouring name
-      NoiseStream(golden_key, "laser/12").substream("white"),              // substream of the same name
-      NoiseStream(NoiseKey{golden_key.campaign_seed, 8}, "laser/12"),      // next task
-      NoiseStream(NoiseKey{golden_key.campaign_seed + 1, 7}, "laser/12"),  // next seed
+      NoiseStream(golden_key, "laser/13"),                         // neighbouring name
+      NoiseStream(golden_key, "laser/12").substream("white"),      // substream of the same name
+      NoiseStream(NoiseKey{golden_key.word0, 8}, "laser/12"),      // next task
+      NoiseStream(NoiseKey{golden_key.word0 + 1, 7}, "laser/12"),  // next seed
   };
   for (const NoiseStream& o : others) EXPECT_LT(std::abs(correlation(ref, gaussians(o, n))), bound);
   // Uniforms and Gaussians of the same stream and index come from disjoint counters.

@@ -1,4 +1,4 @@
-ttlsim_glob_tests(MODULE pipeline DEPS ttlsim::pipeline TIMEOUT 300)
+ttlsim_glob_tests(MODULE pipeline DEPS ttlsim::pipeline ttlsim::campaign TIMEOUT 300)
 add_test(NAME pipeline_cli_run COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_run.py $<TARGET_FILE:ttlsim>
                                        ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_run)
 set_tests_properties(pipeline_cli_run PROPERTIES LABELS integration TIMEOUT 300

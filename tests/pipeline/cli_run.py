@@ -63,6 +63,35 @@ with h5py.File(out, "r") as f:
 r2 = run("--seed", "3", "--json", "--set", 'estimators=["ls","tikhonov-heuristic"]')
 check(json.loads(r2.stdout)["estimators"]["ls"]["c_hat"] == j["estimators"]["ls"]["c_hat"], "same seed, same Ĉ")
 
+# One key derivation for every command: `simulate` and `instrument` with the same scenario and seed
+# draw the noise of `run` (the same noise key; the closed-loop series bit for bit).
+sim = os.path.join(work, "sim.h5")
+ifo = os.path.join(work, "ifo.h5")
+rs = subprocess.run([ttlsim, "-q", "simulate", "--config", config, *short, "--seed", "3", "--out", sim],
+                    capture_output=True, text=True)
+check(rs.returncode == 0, f"simulate takes the scenario file of run (stderr: {rs.stderr[-300:]})")
+ri = subprocess.run([ttlsim, "-q", "instrument", "--config", config, *short, "--seed", "3", "--out", ifo],
+                    capture_output=True, text=True)
+check(ri.returncode == 0, f"instrument takes the scenario file of run (stderr: {ri.stderr[-300:]})")
+def attr(f, name):
+    v = f.attrs[name]
+    return v.decode() if isinstance(v, bytes) else str(v)
+
+
+with h5py.File(out, "r") as f, h5py.File(sim, "r") as s, h5py.File(ifo, "r") as i:
+    check(attr(s, "noise_key") == attr(f, "noise_key") == attr(i, "noise_key") == j["noise_key"],
+          "simulate, instrument and run share the noise key")
+    for a in ("parameters", "parameters_sha256", "code_version", "noise_generator"):
+        check(a in f.attrs and a in s.attrs and a in i.attrs, f"every output stores {a}")
+    check(attr(f, "parameters_sha256") == attr(s, "parameters_sha256"), "same parameter content")
+    states = []
+    s["timeseries"].visititems(lambda n, o: states.append(n) if isinstance(o, h5py.Dataset) else None)
+    check(len(states) > 100, f"simulate writes the closed-loop series ({len(states)})")
+    same = all(np.array_equal(s["timeseries/" + n][()], f["timeseries/" + n][()]) for n in states
+               if "timeseries/" + n in f)
+    check(same and all("timeseries/" + n in f for n in states),
+          "simulate's closed-loop series equal run --save-timeseries bit for bit")
+
 bad = {
     "unknown key": (["--set", "ttl.levle=0.01"], "ttl.levle"),
     "wrong type": (["--set", "duration=\"long\""], "duration"),

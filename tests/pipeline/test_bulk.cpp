@@ -14,6 +14,7 @@
 #include "inference/filtering.hpp"
 #include "inference/regressors.hpp"
 #include "pipeline/analyse.hpp"
+#include "pipeline/inputs.hpp"
 #include "pipeline/simulate.hpp"
 #include "tdi/michelson.hpp"
 
@@ -29,7 +30,7 @@ class BulkSeries : public ::testing::Test {
     // 1e-15 × 100 Hz of rounding in every TDI difference, 4e-7 of this µHz TTL signal; the
     // algebra checked here is exact to 1e-9 without it.
     cfg.laser = false;
-    sim_ = std::make_unique<PreparedSimulation>(simulate(cfg, NoiseKey{31, 4}));
+    sim_ = std::make_unique<PreparedSimulation>(simulate(cfg, resolve_inputs(cfg), NoiseKey{31, 4}));
     AnalysisRequest req;
     req.config.ttl_mode = "equal";
     req.config.ttl_level = 23e-3;

@@ -8,6 +8,7 @@
 #include "inference/filtering.hpp"
 #include "inference/regressors.hpp"
 #include "pipeline/analyse.hpp"
+#include "pipeline/inputs.hpp"
 #include "pipeline/simulate.hpp"
 #include "tdi/michelson.hpp"
 
@@ -40,9 +41,9 @@ double max_rel(const Coefficients& a, const inference::Coefficients& b) {
 
 TEST(Pipeline, SameSeedIsBitIdenticalAndOtherSeedDiffers) {
   const SimConfig cfg = short_config(600.0);
-  const SimulationData a = simulate(cfg, NoiseKey{11, 1});
-  const SimulationData b = simulate(cfg, NoiseKey{11, 1});
-  const SimulationData c = simulate(cfg, NoiseKey{11, 2});
+  const SimulationData a = simulate(cfg, resolve_inputs(cfg), NoiseKey{11, 1});
+  const SimulationData b = simulate(cfg, resolve_inputs(cfg), NoiseKey{11, 1});
+  const SimulationData c = simulate(cfg, resolve_inputs(cfg), NoiseKey{11, 2});
   ASSERT_EQ(a.loop.series.size(), b.loop.series.size());
   for (std::size_t i = 0; i < a.loop.series.size(); ++i)
     EXPECT_EQ(a.loop.series[i].data, b.loop.series[i].data);
@@ -65,9 +66,11 @@ class BakedVersusReuse : public ::testing::Test {
     // the floor of double precision, not of the algebra tested here. Every other noise is on.
     SimConfig cfg = short_config(5000.0);
     cfg.laser = false;
-    plain_ = std::make_unique<PreparedSimulation>(simulate(cfg, NoiseKey{21, 3}));
-    baked_ = std::make_unique<PreparedSimulation>(simulate(cfg, NoiseKey{21, 3}, {}, {}, &c_));
-    baked_rx_ = std::make_unique<PreparedSimulation>(simulate(cfg, NoiseKey{21, 3}, {}, {}, &c_rx_));
+    plain_ = std::make_unique<PreparedSimulation>(simulate(cfg, resolve_inputs(cfg), NoiseKey{21, 3}));
+    baked_ = std::make_unique<PreparedSimulation>(
+        simulate(cfg, resolve_inputs(cfg), NoiseKey{21, 3}, {}, {}, &c_));
+    baked_rx_ = std::make_unique<PreparedSimulation>(
+        simulate(cfg, resolve_inputs(cfg), NoiseKey{21, 3}, {}, {}, &c_rx_));
   }
   static void TearDownTestSuite() {
     plain_.reset();

@@ -1,15 +1,19 @@
-// Issue 11: the result of a short but complete task (5000 s, Keplerian orbits, every noise, ADC,
-// full TDI, LS + Tikhonov, equal 23 mm/rad) pinned against values stored BEFORE the speed work in
-// tests/golden/pipeline/reference_task.txt, so every optimisation of the closed loop, instrument,
-// TDI and inference is checked against the unoptimised code: Ĉ, σ, RMS, σ_inst, K and sums of
-// the SimProducts channels, beatnotes and delays within 1e-12 relative (bit-for-bit where the
-// arithmetic is unchanged; the test prints how many of the values are bit-identical).
+// The result of a short but complete task (5000 s, Keplerian orbits, every noise, ADC, full TDI,
+// LS + Tikhonov, equal 23 mm/rad), resolved and keyed exactly as `ttlsim run --seed 7
+// --campaign-seed 20261213` would (campaign::single_task), pinned against the values stored in
+// tests/golden/pipeline/reference_task.txt: Ĉ, σ, RMS, σ_inst, K and sums of the SimProducts channels,
+// beatnotes and delays within 1e-12 relative (the test prints how many are bit-identical). Every
+// optimisation of the closed loop, instrument, TDI and inference is checked against it.
 //
-// The file was written once, from the commit that added this test, by
-//   TTLSIM_WRITE_REFERENCE=tests/golden/pipeline/reference_task.txt
-//   build/tests/pipeline/test_pipeline_reference_result
-// (the same code path, then writing instead of comparing). Regenerate only when the physics
-// changes on purpose, and say so in the commit.
+// It also enforces the result_version rule (docs/campaign-spec.md, "Result version"): the file
+// records the result_version it was made with, which must be the pipeline's, and the digest of its
+// values must be the one tests/golden/pipeline/result_versions.txt registers for that version — so
+// results cannot change without a new result_version (a new line there, never an edited one).
+//
+// Regenerate (only when results change on purpose, in a commit of its own that says why):
+//   TTLSIM_WRITE_REFERENCE=tests/golden/pipeline/reference_task.txt \
+//     TTLSIM_SOURCE_DIR=$PWD build/tests/pipeline/test_pipeline_reference_result
+// then add the printed `result_version digest` line to result_versions.txt.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -24,7 +28,11 @@
 #include <string>
 #include <vector>
 
+#include "campaign/sha256.hpp"
+#include "campaign/single_task.hpp"
+#include "campaign/task_pipeline.hpp"
 #include "pipeline/analyse.hpp"
+#include "pipeline/lisa_pipeline.hpp"
 #include "pipeline/simulate.hpp"
 
 namespace ttlsim::pipeline {
@@ -49,17 +57,20 @@ double sum(const std::vector<double>& x) {
   return s;
 }
 
+const TaskPipeline& lisa() { return campaign::find_pipeline("lisa"); }
+
 std::vector<Group> compute_reference_groups() {
-  SimConfig cfg;
-  cfg.duration = 5000.0;  // Keplerian orbits and every noise by default
-  const PreparedSimulation sim(simulate(cfg, NoiseKey{20261213, 7}));
+  const Scenario values = campaign::read_scenario_file(
+      "",
+      {"duration=5000", "orbits=keplerian", "ttl.mode=equal", "ttl.level=23e-3",
+       "estimators=[\"ls\",\"tikhonov-heuristic\"]", "filter.transient=1000", "filter.margin=1000"},
+      lisa());
+  const campaign::SingleTask task = campaign::single_task(lisa(), values, 20261213, 7);
+  const PreparedSimulation sim(
+      simulate(sim_config(task.sim.values), *task.sim.inputs, generator_key(task.sim.noise_key)));
   AnalysisRequest req;
-  req.config.ttl_mode = "equal";
-  req.config.ttl_level = 23e-3;
-  req.config.estimator_names = {"ls", "tikhonov-heuristic"};
-  req.config.estimators = {Estimator::ls, Estimator::tikhonov_heuristic};
-  req.config.transient = 1000.0;
-  req.config.margin = 1000.0;
+  req.config = analysis_config(task.analysis.values);
+  req.truth_key = generator_key(task.analysis.truth_key);
   const TaskResult r = analyse(sim, req);
 
   std::vector<Group> g;
@@ -96,15 +107,33 @@ std::filesystem::path reference_file() {
   return std::filesystem::path(src) / "tests/golden/pipeline/reference_task.txt";
 }
 
+// The value lines of the reference file (what the version registry's digest covers).
+std::string value_lines(const std::vector<Group>& groups) {
+  std::string text;
+  for (const Group& gr : groups) {
+    text += gr.name + ' ' + std::to_string(gr.values.size());
+    char buf[40];
+    for (double v : gr.values) std::snprintf(buf, sizeof buf, " %.17g", v), text += buf;
+    text += '\n';
+  }
+  return text;
+}
+
 void write(const std::vector<Group>& groups, const std::string& path) {
   std::ofstream out(path);
   out << "# ttlsim reference task (tests/pipeline/test_reference_result.cpp): group count values...\n";
-  for (const Group& gr : groups) {
-    out << gr.name << ' ' << gr.values.size();
-    char buf[40];
-    for (double v : gr.values) std::snprintf(buf, sizeof buf, " %.17g", v), out << buf;
-    out << '\n';
-  }
+  out << "# result_version " << lisa().result_version() << "\n";
+  out << value_lines(groups);
+  std::cout << "register in result_versions.txt: " << lisa().result_version() << " "
+            << campaign::sha256(value_lines(groups)).hex() << "\n";
+}
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open " + path.string());
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 std::map<std::string, std::vector<double>> read(const std::filesystem::path& path) {
@@ -129,6 +158,34 @@ std::map<std::string, std::vector<double>> read(const std::filesystem::path& pat
   return m;
 }
 
+// The stored reference was made by this result_version, and its values are those registered for it.
+void expect_registered_version(const std::filesystem::path& file) {
+  const std::string text = read_text(file);
+  const std::string tag = "# result_version ";
+  const auto at = text.find(tag);
+  ASSERT_NE(at, std::string::npos) << file << " records no result_version";
+  const std::string version = text.substr(at + tag.size(), text.find('\n', at) - at - tag.size());
+  EXPECT_EQ(version, lisa().result_version())
+      << "the pipeline's result_version changed: regenerate the reference (see the top of this file)";
+  std::string values;
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);)
+    if (!line.empty() && line[0] != '#') values += line + '\n';
+  std::map<std::string, std::string> registered;
+  std::istringstream reg(read_text(file.parent_path() / "result_versions.txt"));
+  for (std::string line; std::getline(reg, line);) {
+    std::istringstream is(line);
+    std::string v, digest;
+    if (line.empty() || line[0] == '#' || !(is >> v >> digest)) continue;
+    EXPECT_FALSE(registered.contains(v)) << "result_versions.txt registers " << v << " twice";
+    registered[v] = digest;
+  }
+  ASSERT_TRUE(registered.contains(version)) << "result_versions.txt does not register " << version;
+  EXPECT_EQ(registered.at(version), campaign::sha256(values).hex())
+      << "the stored reference differs from the one registered for " << version
+      << ": results changed without a result_version bump";
+}
+
 TEST(ReferenceResult, FiveThousandSecondTaskMatchesTheStoredReference) {
   const std::vector<Group> groups = compute_reference_groups();
   if (const char* path = std::getenv("TTLSIM_WRITE_REFERENCE")) {
@@ -137,6 +194,7 @@ TEST(ReferenceResult, FiveThousandSecondTaskMatchesTheStoredReference) {
   }
   const auto stored = read(reference_file());
   ASSERT_EQ(stored.size(), groups.size()) << "the stored reference has a different set of groups";
+  expect_registered_version(reference_file());
   std::size_t n_values = 0, n_identical = 0;
   double worst = 0;
   std::string worst_name;

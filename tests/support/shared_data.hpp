@@ -1,7 +1,7 @@
 #pragma once
-// Locates ../shared (orbit files) through one setting: the TTLSIM_SHARED_DIR environment variable,
-// which ctest sets from the CMake cache variable of the same name (default: the folder beside the
-// checkout). Under CI (CI=true) a missing folder is a failure, elsewhere the test is skipped.
+// Locates the shipped data (data/orbits) through one setting: the TTLSIM_SHARED_DIR environment
+// variable, which ctest sets from the CMake cache variable of the same name (default: the source
+// tree). Under CI (CI=true) a missing folder is a failure, elsewhere the test is skipped.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -12,7 +12,7 @@ namespace ttlsim::testing {
 
 inline std::filesystem::path shared_dir() {
   const char* env = std::getenv("TTLSIM_SHARED_DIR");
-  return env ? std::filesystem::path(env) : std::filesystem::path("../shared");
+  return env ? std::filesystem::path(env) : std::filesystem::path(".");
 }
 
 inline bool under_ci() {
@@ -28,7 +28,7 @@ inline std::filesystem::path source_dir() {
 
 }  // namespace ttlsim::testing
 
-// Use at the top of a test: yields `path` (under shared/) or skips/fails when it is missing.
+// Use at the top of a test: yields `path` (under the data root) or skips/fails when it is missing.
 #define TTLSIM_REQUIRE_SHARED(var, relative)                                              \
   const std::filesystem::path var = ::ttlsim::testing::shared_dir() / (relative);         \
   if (!std::filesystem::exists(var)) {                                                    \

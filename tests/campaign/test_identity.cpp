@@ -1,0 +1,144 @@
+// A task's keys follow the physical content of its inputs, never a path (docs/campaign-spec.md,
+// "Keys"): the LISA pipeline planned with its parameter file and orbit files copied, edited and
+// moved. Planning reads and hashes the files but simulates nothing, so these tests are fast.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "campaign/campaign_spec.hpp"
+#include "campaign/plan.hpp"
+#include "core/parameters.hpp"
+#include "core/toml_canonical.hpp"
+#include "support/shared_data.hpp"
+
+using namespace ttlsim;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("ttlsim_identity_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+campaign::Plan plan_of(const std::string& base) {
+  const std::string text =
+      "[campaign]\nname = \"identity\"\nseed = 3\nseeds = 2\npipeline = \"lisa\"\n[base]\nduration = 4000\n" +
+      base;
+  return campaign::make_plan(campaign::parse_campaign_spec(text, "identity.toml"));
+}
+
+std::string quoted(const fs::path& p) { return "\"" + p.string() + "\""; }
+
+}  // namespace
+
+TEST(TaskIdentity, KeplerianKeysIgnoreTheOrbitsFolder) {
+  const auto a = plan_of("orbits = \"keplerian\"\n");
+  const auto b = plan_of("orbits = \"keplerian\"\norbits_dir = \"/nonexistent/elsewhere\"\n");
+  for (std::size_t t = 0; t < a.tasks.size(); ++t) {
+    EXPECT_EQ(a.tasks[t].noise_key, b.tasks[t].noise_key);
+    EXPECT_EQ(a.tasks[t].task_key, b.tasks[t].task_key);
+  }
+  EXPECT_EQ(a.simulations, b.simulations);
+}
+
+TEST(TaskIdentity, ParameterFileEntersByContent) {
+  const fs::path dir = scratch("params");
+  const std::string original = read(default_parameter_path());
+  // The same values in another folder, with a comment added and a number respelt: same keys.
+  std::string copy = "# a copy\n" + original;
+  const auto at = copy.find("mass = 2000.0");
+  ASSERT_NE(at, std::string::npos);
+  copy.replace(at, 13, "mass = 2e3");
+  std::ofstream(dir / "copy.toml") << copy;
+  // One value changed: every key of every task changes.
+  std::string heavier = original;
+  heavier.replace(heavier.find("mass = 2000.0"), 13, "mass = 2500.0");
+  std::ofstream(dir / "heavier.toml") << heavier;
+
+  const auto a = plan_of("orbits = \"keplerian\"\n");
+  const auto b = plan_of("orbits = \"keplerian\"\nparams = " + quoted(dir / "copy.toml") + "\n");
+  const auto c = plan_of("orbits = \"keplerian\"\nparams = " + quoted(dir / "heavier.toml") + "\n");
+  for (std::size_t t = 0; t < a.tasks.size(); ++t) {
+    EXPECT_EQ(a.tasks[t].task_key, b.tasks[t].task_key);
+    EXPECT_EQ(a.tasks[t].noise_key, b.tasks[t].noise_key);
+    EXPECT_FALSE(a.tasks[t].task_key == c.tasks[t].task_key);
+    EXPECT_FALSE(a.tasks[t].noise_key == c.tasks[t].noise_key);
+    EXPECT_EQ(a.tasks[t].truth_key, c.tasks[t].truth_key);
+  }
+  EXPECT_EQ(first_difference(a.scenarios[0].inputs.parameters, c.scenarios[0].inputs.parameters),
+            "spacecraft.mass 2000 → 2500");
+  EXPECT_EQ(first_difference(a.scenarios[0].inputs.parameters, b.scenarios[0].inputs.parameters), "");
+}
+
+TEST(TaskIdentity, ResolvedContentIsWhatSimulateReads) {
+  const auto a = plan_of("orbits = \"keplerian\"\n");
+  const auto spec = a.sim_spec(a.units[0], 1);
+  ASSERT_TRUE(spec.inputs);
+  EXPECT_EQ(spec.inputs->content.at("parameters"), read(default_parameter_path()));
+  EXPECT_EQ(spec.inputs->parameters, canonical_toml(read(default_parameter_path()), "params"));
+}
+
+TEST(TaskIdentity, NumericsKeysLeaveTheNoiseKey) {
+  const auto a = plan_of("orbits = \"keplerian\"\n");
+  const auto b = plan_of("orbits = \"keplerian\"\norbit_step = 300\n");
+  for (std::size_t t = 0; t < a.tasks.size(); ++t) {
+    EXPECT_EQ(a.tasks[t].noise_key, b.tasks[t].noise_key);
+    EXPECT_FALSE(a.tasks[t].task_key == b.tasks[t].task_key);
+  }
+}
+
+TEST(TaskIdentity, OemOrbitsEnterByTheFilesBytes) {
+  TTLSIM_REQUIRE_SHARED(esa, "data/orbits/esa-crema-2p0-trailing");
+  const fs::path dir = scratch("oem");
+  for (const auto& f : fs::directory_iterator(esa)) fs::copy_file(f.path(), dir / f.path().filename());
+  const auto a = plan_of("orbits = \"esa-trailing\"\norbits_dir = " + quoted(esa) + "\n");
+  const auto b = plan_of("orbits = \"esa-trailing\"\norbits_dir = " + quoted(dir) + "\n");
+  const auto k = plan_of("orbits = \"keplerian\"\n");
+  for (std::size_t t = 0; t < a.tasks.size(); ++t) {
+    EXPECT_EQ(a.tasks[t].task_key, b.tasks[t].task_key);
+    EXPECT_FALSE(a.tasks[t].noise_key == k.tasks[t].noise_key);
+  }
+  // One changed byte in one file: another identity.
+  const fs::path sc2 = dir / "trajectory_out_mida-20deg_cw_sg-2nmss_may_launch_lisa2.oem";
+  std::string bytes = read(sc2);
+  const auto date = bytes.find("CREATION_DATE  = 2024-11-15T14:45:31");
+  ASSERT_NE(date, std::string::npos);
+  bytes[date + 35] = '2';  // one byte of the header
+  std::ofstream(sc2, std::ios::binary) << bytes;
+  const auto c = plan_of("orbits = \"esa-trailing\"\norbits_dir = " + quoted(dir) + "\n");
+  EXPECT_FALSE(a.tasks[0].task_key == c.tasks[0].task_key);
+  EXPECT_NE(a.simulations[0], c.simulations[0]);
+}
+
+TEST(TaskIdentity, WorkersPlanWithWhatRankZeroRead) {
+  const auto a = plan_of("orbits = \"keplerian\"\n");
+  const auto given =
+      campaign::given_resolver(campaign::inputs_from_json(campaign::inputs_json(a.inputs, true)), "rank 0");
+  const std::string text =
+      "[campaign]\nname = \"identity\"\nseed = 3\nseeds = 2\npipeline = \"lisa\"\n[base]\nduration = 4000\n"
+      "orbits = \"keplerian\"\nparams = \"/nonexistent/params.toml\"\n";
+  // A worker plans only from the content rank 0 sent: a scenario rank 0 did not resolve is refused
+  // (it would otherwise read a file), and the same scenario gets the same keys and content.
+  EXPECT_THROW(campaign::make_plan(campaign::parse_campaign_spec(text, "identity.toml"), nullptr, &given),
+               InputError);
+  const auto b =
+      campaign::make_plan(campaign::parse_campaign_spec(
+                              "[campaign]\nname = \"identity\"\nseed = 3\nseeds = 2\npipeline = \"lisa\"\n"
+                              "[base]\nduration = 4000\norbits = \"keplerian\"\n",
+                              "identity.toml"),
+                          nullptr, &given);
+  for (std::size_t t = 0; t < a.tasks.size(); ++t) EXPECT_EQ(a.tasks[t].task_key, b.tasks[t].task_key);
+  EXPECT_EQ(*a.sim_spec(a.units[0], 1).inputs, *b.sim_spec(b.units[0], 1).inputs);
+}
