@@ -26,9 +26,9 @@ struct CampaignSpec {
   std::string text;  // the file's exact text (stored in the results file)
 
   std::string name;
-  std::uint64_t seed = 0;     // campaign seed
-  std::uint64_t n_seeds = 1;  // seed indices 0 .. n_seeds−1
-  std::string pipeline = "synthetic";
+  std::uint64_t seed = 0;         // campaign seed
+  std::uint64_t n_seeds = 1;      // seed indices 0 .. n_seeds−1
+  std::string pipeline = "lisa";  // "synthetic" (the test double) only when asked for by name
 
   int retries = 0;                // extra attempts after a failure
   double time_budget = 0;         // s per simulate() and per analyse(); 0 = unlimited

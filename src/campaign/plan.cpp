@@ -6,6 +6,7 @@
 
 #include "campaign/canonical.hpp"
 #include "campaign/sha256.hpp"
+#include "core/error.hpp"
 
 namespace ttlsim::campaign {
 
@@ -27,7 +28,34 @@ Spec spec_of(const pipeline::Scenario& values, const std::string& canonical, std
   s.attempt = attempt;
   return s;
 }
+
+// The pipeline's plan-time check of one scenario; errors name the spec and the scenario's own
+// values (explicit scenario and grid point).
+void validate_scenario(const TaskPipeline& pipe, const CampaignSpec& spec, const PlannedScenario& sc,
+                       std::size_t index, const pipeline::Scenario& point) {
+  try {
+    pipe.validate(sc.simulation, sc.analysis);
+  } catch (const InputError& e) {
+    std::string where = canonical_text(point);
+    std::replace(where.begin(), where.end(), '\n', ' ');
+    while (!where.empty() && where.back() == ' ') where.pop_back();
+    throw InputError(spec.path + ": scenario " + std::to_string(index) +
+                     (where.empty() ? std::string() : " {" + where + "}") + ": " + e.what());
+  }
+}
 }  // namespace
+
+std::uint64_t count_tasks(const CampaignSpec& spec) {
+  std::uint64_t n = spec.scenarios.empty() ? 1 : spec.scenarios.size();
+  auto times = [&](std::uint64_t factor) {
+    if (__builtin_mul_overflow(n, factor, &n))
+      throw InputError(spec.path + ": key 'grid': scenarios × grid points × seeds exceeds 2^64 tasks " +
+                       "(allowed: a grid whose task count fits 64 bits; far fewer run in practice)");
+  };
+  for (const auto& axis : spec.grid) times(axis.values.size());
+  times(spec.n_seeds);
+  return n;
+}
 
 PlannedScenario resolve_scenario(const TaskPipeline& pipe, const pipeline::Scenario& values) {
   PlannedScenario sc;
@@ -69,21 +97,23 @@ Plan make_plan(const CampaignSpec& spec, const std::string* result_version) {
   const std::vector<pipeline::Scenario> explicit_list =
       spec.scenarios.empty() ? std::vector<pipeline::Scenario>{{}} : spec.scenarios;
 
+  count_tasks(spec);  // the overflow guard: every product below then fits
   std::size_t n_points = 1;
   for (const auto& axis : spec.grid) n_points *= axis.values.size();
 
   std::map<std::string, std::size_t> sim_index;
   for (const auto& ex : explicit_list) {
     for (std::size_t p = 0; p < n_points; ++p) {
-      pipeline::Scenario values = overlay(spec.base, ex);
+      pipeline::Scenario point = ex;
       // Mixed-radix digits of p, first axis slowest.
       std::size_t rest = p;
       for (std::size_t a = spec.grid.size(); a-- > 0;) {
         const auto& axis = spec.grid[a];
-        values[axis.key] = axis.values[rest % axis.values.size()];
+        point[axis.key] = axis.values[rest % axis.values.size()];
         rest /= axis.values.size();
       }
-      PlannedScenario sc = resolve_scenario(pipe, values);
+      PlannedScenario sc = resolve_scenario(pipe, overlay(spec.base, point));
+      validate_scenario(pipe, spec, sc, plan.scenarios.size(), point);
       auto [it, inserted] = sim_index.emplace(sc.simulation_canonical, plan.simulations.size());
       if (inserted) plan.simulations.push_back(sc.simulation_canonical);
       sc.simulation_index = it->second;
@@ -126,7 +156,8 @@ Plan make_plan(const CampaignSpec& spec, const std::string* result_version) {
     u.cost_seconds =
         pipe.simulate_seconds(first.simulation) + pipe.analyse_seconds(first.simulation, variants);
     plan.cpu_seconds += u.cost_seconds;
-    plan.peak_memory_bytes = std::max(plan.peak_memory_bytes, pipe.peak_memory_bytes(first.simulation));
+    u.memory_bytes = pipe.peak_memory_bytes(first.simulation);
+    plan.peak_memory_bytes = std::max(plan.peak_memory_bytes, u.memory_bytes);
   }
   return plan;
 }

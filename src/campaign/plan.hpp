@@ -40,6 +40,7 @@ struct WorkUnit {
   std::uint64_t seed_index = 0;
   std::vector<std::size_t> tasks;  // task ids, ascending
   double cost_seconds = 0;         // estimated CPU seconds (pipeline cost model)
+  double memory_bytes = 0;         // estimated peak bytes on its worker (pipeline cost model)
 };
 
 struct Plan {
@@ -61,7 +62,13 @@ struct Plan {
   pipeline::AnalysisSpec analysis_spec(const PlannedTask& task, int attempt) const;
 };
 
+// Tasks the spec expands to (explicit scenarios × grid points × seeds), counted without expanding;
+// InputError naming the spec when the count does not fit 64 bits.
+std::uint64_t count_tasks(const CampaignSpec& spec);
+
 // result_version: the pipeline's own unless given (tools planning a file written by another build).
+// Every scenario is checked by the pipeline's validate() (InputError naming the spec, the scenario
+// and the key) before anything runs.
 Plan make_plan(const CampaignSpec& spec, const std::string* result_version = nullptr);
 
 // One scenario as planning resolves it: the pipeline's defaults ⊕ values, split by the axis each

@@ -2,6 +2,7 @@
 #include "campaign/synthetic_pipeline.hpp"
 
 #include <Random123/philox.h>
+#include <spdlog/fmt/fmt.h>
 
 #include <Eigen/Dense>
 #include <Random123/boxmuller.hpp>
@@ -308,6 +309,15 @@ pipeline::TaskResult SyntheticPipeline::analyse(const Simulation& simulation,
 
 std::vector<std::string> SyntheticPipeline::estimators(const pipeline::Scenario& analysis) const {
   return std::get<std::vector<std::string>>(analysis.at("estimators"));
+}
+
+// The test double's one cross-key rule, so planning's validation hook can be tested without physics.
+void SyntheticPipeline::validate(const pipeline::Scenario& simulation, const pipeline::Scenario&) const {
+  const double duration = number(simulation, "duration"), maneuver = number(simulation, "maneuver.duration");
+  if (maneuver > duration)
+    throw InputError(fmt::format(
+        "key 'maneuver.duration' = {:g} s is longer than the run: allowed: [0, duration = {:g} s]", maneuver,
+        duration));
 }
 
 double SyntheticPipeline::simulate_seconds(const pipeline::Scenario& s) const {

@@ -13,6 +13,12 @@
 
 namespace ttlsim::campaign {
 
+// What every output of a campaign run with the test double says (plan, run log, status, export,
+// validate).
+inline constexpr const char* test_double_warning =
+    "TEST DOUBLE: pipeline 'synthetic' is not physics; its numbers mean nothing";
+inline bool is_test_double(const std::string& pipeline) { return pipeline == "synthetic"; }
+
 class SyntheticPipeline final : public TaskPipeline {
  public:
   SyntheticPipeline();
@@ -26,6 +32,7 @@ class SyntheticPipeline final : public TaskPipeline {
   pipeline::TaskResult analyse(const Simulation& sim, const pipeline::AnalysisSpec& spec,
                                const pipeline::Deadline& deadline) const override;
   std::vector<std::string> estimators(const pipeline::Scenario& analysis) const override;
+  void validate(const pipeline::Scenario& simulation, const pipeline::Scenario& analysis) const override;
   double simulate_seconds(const pipeline::Scenario& simulation) const override;
   double analyse_seconds(const pipeline::Scenario& simulation,
                          const std::vector<pipeline::VariantCost>& variants) const override;

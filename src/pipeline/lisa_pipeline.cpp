@@ -1,8 +1,12 @@
 #include "pipeline/lisa_pipeline.hpp"
 
+#include <spdlog/fmt/fmt.h>
+
 #include <set>
 #include <tuple>
 
+#include "closedloop/maneuver.hpp"
+#include "core/error.hpp"
 #include "pipeline/analyse.hpp"
 #include "pipeline/lisa_config.hpp"
 #include "pipeline/lisa_keys.hpp"
@@ -68,6 +72,39 @@ TaskResult LisaPipeline::analyse(const Simulation& sim, const AnalysisSpec& spec
 
 std::vector<std::string> LisaPipeline::estimators(const Scenario& analysis) const {
   return analysis_config(analysis).estimator_names;
+}
+
+// The output data lie in [0, duration] and the first filter.transient seconds are discarded, so
+// the filtered segment — the fit window widened by filter.margin at both ends, or the whole run —
+// must lie in [transient, duration]. analyse() checks the exact TDI valid range on the data.
+void LisaPipeline::validate(const Scenario& simulation, const Scenario& analysis) const {
+  const SimConfig s = sim_config(simulation);
+  const AnalysisConfig a = analysis_config(analysis);
+  const bool maneuver = s.maneuver.active();
+  const double margin =
+      a.margin >= 0 ? a.margin : (maneuver ? inference::margin_maneuver : inference::margin_default);
+  const std::string data =
+      fmt::format("[filter.transient, duration] = [{:g}, {:g}] s", a.transient, s.duration);
+  if (!(a.transient + 2 * margin < s.duration))
+    throw InputError(fmt::format(
+        "key 'duration' = {:g} s is too short for the filter: allowed: duration > filter.transient + 2 × "
+        "filter.margin = {:g} + 2 × {:g} = {:g} s",
+        s.duration, a.transient, margin, a.transient + 2 * margin));
+  if (a.window) {
+    if (a.window->t0 - margin < a.transient || a.window->t1 + margin > s.duration)
+      throw InputError(fmt::format(
+          "key 'fit.window' = [{:g}, {:g}] s with filter.margin {:g} s is outside the data: allowed: "
+          "fit.window[0] - margin >= filter.transient and fit.window[1] + margin <= duration, data {}",
+          a.window->t0, a.window->t1, margin, data));
+  } else if (maneuver) {
+    // The default maneuver fit window (its end without the ADC delay, which only adds to it).
+    const double end = closedloop::maneuver_fit_window(maneuver_config(s.maneuver), 0.0).second;
+    if (end + margin > s.duration)
+      throw InputError(fmt::format(
+          "key 'maneuver.start' = {:g} s: the maneuver fit window ends at {:g} s, plus filter.margin {:g} s "
+          "is past the end of the data; allowed: maneuver end + TDI span + margin <= duration = {:g} s",
+          s.maneuver.start, end, margin, s.duration));
+  }
 }
 
 double LisaPipeline::simulate_seconds(const Scenario& simulation) const {

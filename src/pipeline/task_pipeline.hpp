@@ -42,6 +42,10 @@ class TaskPipeline {
                              const Deadline& deadline) const = 0;
   // Estimator names a variant evaluates, in output order (fixes the results file layout).
   virtual std::vector<std::string> estimators(const Scenario& analysis) const = 0;
+  // Plan-time check of one scenario before anything is simulated: the analysis fits its
+  // simulation (e.g. fit window and filter margins inside the duration). InputError naming the
+  // key and its allowed range; a check that needs the simulated data stays in analyse().
+  virtual void validate(const Scenario& simulation, const Scenario& analysis) const = 0;
 
   // Cost model (planning, longest-first scheduling): CPU seconds and peak bytes on one worker.
   // analyse_seconds() prices all variants of one work unit together, so a pipeline that shares

@@ -8,6 +8,7 @@ cat > spec.toml <<'TOML'
 name = "failures"
 seed = 5
 seeds = 2
+pipeline = "synthetic"
 retries = 1
 time_budget = 0.3
 

@@ -18,6 +18,7 @@ with tempfile.TemporaryDirectory() as tmp:
 name = "h5py"
 seed = 3
 seeds = 3
+pipeline = "synthetic"
 [base]
 estimators = ["ls", "tikhonov-fixed"]
 synthetic.samples = 80

@@ -67,7 +67,8 @@ amplitude = 1e-6
   for (auto at = base.find("\n["); at != std::string::npos; at = base.find("\n[", at + 1))
     base.insert(at + 2, "base.");
   const auto spec = campaign::parse_campaign_spec(
-      "[campaign]\nname = \"one\"\nseed = 42\nseeds = 3\n[base]\n" + base, "one.toml");
+      "[campaign]\nname = \"one\"\nseed = 42\nseeds = 3\npipeline = \"synthetic\"\n[base]\n" + base,
+      "one.toml");
   const auto plan = campaign::make_plan(spec);
   ASSERT_EQ(plan.tasks.size(), 3u);
   const auto values =
@@ -82,6 +83,7 @@ TEST(SingleTask, OverridesEqualAGridPoint) {
 name = "grid"
 seed = 5
 seeds = 2
+pipeline = "synthetic"
 [base]
 duration = 7200
 [[grid]]

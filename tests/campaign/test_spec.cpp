@@ -170,3 +170,56 @@ TEST(CampaignPlan, BulkOutputsAreRequestedForTheFirstKSeedsOnly) {
             std::string::npos)
       << error_of(std::string(header) + "[storage]\nspectra_seeds = -1\n");
 }
+
+namespace {
+std::string plan_error_of(const std::string& text) {
+  try {
+    campaign::make_plan(parse_campaign_spec(text, "spec.toml"));
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(CampaignSpec, PipelineDefaultsToLisaNotTheTestDouble) {
+  EXPECT_EQ(parse_campaign_spec("[campaign]\nname = \"x\"\nseed = 1\nseeds = 1\n", "spec.toml").pipeline,
+            "lisa");
+}
+
+TEST(CampaignPlan, GridOf2To64PointsIsRefusedNotWrappedToZero) {
+  // Four axes of 2^16 values: 2^64 points, which a 64-bit product wraps to 0.
+  std::string text = header;
+  for (const char* k : {"duration", "dws_noise", "maneuver.amplitude", "ttl.level"})
+    text += std::string("[[grid]]\nkey = \"") + k + "\"\nlinspace = [30, 40, 65536]\n";
+  const auto spec = parse_campaign_spec(text, "spec.toml");
+  EXPECT_THROW(campaign::count_tasks(spec), InputError);
+  const std::string e = plan_error_of(text);
+  EXPECT_NE(e.find("spec.toml: key 'grid'"), std::string::npos) << e;
+  EXPECT_NE(e.find("2^64"), std::string::npos) << e;
+}
+
+TEST(CampaignPlan, PipelineValidatesEveryScenarioBeforeAnythingRuns) {
+  const std::string e = plan_error_of(std::string(header) +
+                                      "[base]\nduration = 100\n[[grid]]\nkey = \"maneuver.duration\"\n"
+                                      "values = [50, 150]\n");
+  EXPECT_NE(e.find("spec.toml: scenario 1 {maneuver.duration=1.5e+02}"), std::string::npos) << e;
+  EXPECT_NE(e.find("allowed: [0, duration = 100 s]"), std::string::npos) << e;
+  EXPECT_EQ(plan_error_of(std::string(header) + "[base]\nduration = 100\nmaneuver.duration = 100\n"), "");
+}
+
+TEST(CampaignPlan, LisaFilterAndFitWindowMustFitTheDuration) {
+  const std::string lisa = "[campaign]\nname = \"l\"\nseed = 1\nseeds = 1\npipeline = \"lisa\"\n";
+  std::string e = plan_error_of(lisa + "[base]\nduration = 600\n");
+  EXPECT_NE(e.find("spec.toml: scenario 0: key 'duration' = 600 s"), std::string::npos) << e;
+  EXPECT_NE(e.find("allowed: duration > filter.transient + 2 × filter.margin = 1000 + 2 × 1000 = 3000 s"),
+            std::string::npos)
+      << e;
+  e = plan_error_of(lisa + "[base]\nduration = 20000\nfit.window = [1500, 19500]\n");
+  EXPECT_NE(e.find("key 'fit.window' = [1500, 19500] s with filter.margin 1000 s is outside the data"),
+            std::string::npos)
+      << e;
+  e = plan_error_of(lisa + "[base]\nduration = 4000\nmaneuver.type = \"type1\"\nmaneuver.start = 3000\n");
+  EXPECT_NE(e.find("key 'maneuver.start' = 3000 s"), std::string::npos) << e;
+  EXPECT_EQ(plan_error_of(lisa + "[base]\nduration = 20000\nfit.window = [2000, 19000]\n"), "");
+}
