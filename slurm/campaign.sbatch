@@ -56,12 +56,12 @@ log() { echo "ttlsim-slurm: $(date -u +%FT%TZ) job ${SLURM_JOB_ID} (chain ${CHAI
 
 resume=""
 if [ "$CHAIN" -gt 1 ] || [ "$FIRST_RESUMES" = 1 ]; then resume=--resume; fi
-log "starting ${SLURM_NTASKS} rank(s) on ${SLURM_JOB_NODELIST}: {{LAUNCH}} $TTLSIM campaign run $SPEC --out $OUT $resume"
+log "starting ${SLURM_NTASKS} rank(s) on ${SLURM_JOB_NODELIST}: {{LAUNCH}} $TTLSIM campaign run $SPEC --out $OUT $resume {{RUN_FLAGS}}"
 
 # The runner runs in the background: bash runs a trap only once the foreground command ends, so
 # with a foreground launcher USR1 would wait for the whole campaign. `wait` returns on a trapped
 # signal, so the loop waits again until the launcher has really ended.
-{{LAUNCH}} "$TTLSIM" campaign run "$SPEC" --out "$OUT" $resume &
+{{LAUNCH}} "$TTLSIM" campaign run "$SPEC" --out "$OUT" $resume {{RUN_FLAGS}} &
 runner=$!
 trap 'log "USR1 (time limit near): draining"; kill -USR1 "$runner" 2>/dev/null' USR1
 # TERM comes from scancel, preemption or the time limit (when a drain did not end in time). The

@@ -9,8 +9,10 @@
 #include "app/commands.hpp"
 #include "app/slurm_jobs.hpp"
 #include "campaign/campaign_spec.hpp"
+#include "campaign/limits.hpp"
 #include "campaign/plan.hpp"
 #include "campaign/runner.hpp"
+#include "campaign/synthetic_pipeline.hpp"
 #include "campaign/tools.hpp"
 #include "core/error.hpp"
 
@@ -18,31 +20,24 @@ namespace ttlsim::app {
 
 namespace {
 
-// Bytes per task row and per scenario row of the results file (results-schema/v1.json):
-// 7 int64 + 181 float64 + ~150 bytes of strings per task, 54 float64 per task and estimator,
-// ~300 bytes + 3 int64 + 584 float64 per scenario and estimator.
-double results_bytes(const campaign::Plan& plan) {
-  const double nt = static_cast<double>(plan.tasks.size()), ns = static_cast<double>(plan.scenarios.size());
-  const double ne = static_cast<double>(plan.estimators.size());
-  return nt * (7 * 8 + 181 * 8 + 150 + ne * 54 * 8) + ns * (300 + 3 * 8 + ne * 584 * 8);
-}
-
-std::string human_bytes(double b) {
-  const char* units[] = {"B", "kB", "MB", "GB", "TB"};
-  int u = 0;
-  while (b >= 1000 && u < 4) {
-    b /= 1000;
-    ++u;
-  }
-  return fmt::format("{:.3g} {}", b, units[u]);
-}
-
-void print_plan(const std::string& path, bool json) {
+// Above the size limits the plan warns on stderr; above the task limit it does not expand the grid
+// (which takes memory per task) unless allow_large.
+void print_plan(const std::string& path, bool json, bool allow_large) {
   const auto spec = campaign::read_campaign_spec(path);
+  for (const auto& r : campaign::large_spec_reasons(spec)) {
+    spdlog::warn("{}: a large campaign: {}; `campaign run` refuses it without --allow-large", path, r);
+    if (!allow_large) {
+      spdlog::warn(
+          "{}: the grid is not expanded (plan with --allow-large to expand it and see its estimates)", path);
+      return;
+    }
+  }
   const auto plan = campaign::make_plan(spec);
-  const double file_bytes = results_bytes(plan);
-  // The journal holds the same rows as JSON text: ~2.5× the binary size.
-  const double journal_bytes = 2.5 * file_bytes;
+  for (const auto& r : campaign::large_plan_reasons(plan, campaign::node_memory_bytes()))
+    spdlog::warn("{}: a large campaign: {}; `campaign run` refuses it without --allow-large", path, r);
+  const double file_bytes = campaign::results_file_bytes(plan);
+  const double journal_bytes = campaign::journal_bytes(plan);
+  using campaign::human_bytes;
   if (json) {
     nlohmann::json j{{"campaign", spec.name},
                      {"pipeline", plan.pipeline},
@@ -56,13 +51,14 @@ void print_plan(const std::string& path, bool json) {
                      {"cpu_seconds", plan.cpu_seconds},
                      {"peak_memory_bytes_per_worker", plan.peak_memory_bytes},
                      {"results_file_bytes", file_bytes},
-                     {"journal_bytes", journal_bytes}};
+                     {"journal_bytes", journal_bytes},
+                     {"test_double", campaign::is_test_double(plan.pipeline)}};
     std::cout << j.dump() << "\n";
     return;
   }
   std::cout << "campaign '" << spec.name << "' (" << path << "), pipeline '" << plan.pipeline << "' ("
             << plan.result_version << ")\n";
-  if (plan.pipeline == "synthetic") std::cout << "  NOTE: 'synthetic' is a test double, not physics\n";
+  if (campaign::is_test_double(plan.pipeline)) std::cout << "  " << campaign::test_double_warning << "\n";
   std::cout << "  scenarios:            " << plan.scenarios.size() << " × " << plan.n_seeds << " seeds\n";
   std::cout << "  tasks:                " << plan.tasks.size() << "\n";
   std::cout << "  distinct simulations: " << plan.simulations.size() << " (work units: " << plan.units.size()
@@ -105,10 +101,11 @@ void register_campaign(CLI::App& app) {
   auto* plan = cmd->add_subcommand(
       "plan", "Print tasks, distinct simulations, estimated CPU time, memory and file size");
   static std::string plan_spec;
-  static bool plan_json = false;
+  static bool plan_json = false, plan_large = false;
   plan->add_option("SPEC", plan_spec, "Campaign spec (TOML)")->required();
   plan->add_flag("--json", plan_json, "One JSON object on stdout");
-  plan->callback([] { print_plan(plan_spec, plan_json); });
+  plan->add_flag("--allow-large", plan_large, "Expand a grid above the task limit (docs/campaign-spec.md)");
+  plan->callback([] { print_plan(plan_spec, plan_json, plan_large); });
 
   auto* run_cmd =
       cmd->add_subcommand("run", "Run a campaign (one process, or rank 0 + workers under mpirun/srun)");
@@ -118,6 +115,9 @@ void register_campaign(CLI::App& app) {
       ->required();
   run_cmd->add_flag("--resume", run_opt.resume,
                     "Continue (or extend by seeds/grid points) the campaign in --out");
+  run_cmd->add_flag(
+      "--allow-large", run_opt.allow_large,
+      "Run above the size limits (tasks, output bytes, memory per worker; docs/campaign-spec.md)");
   run_cmd->add_flag("--force-new-version", run_opt.force_new_version,
                     "With --resume: accept a changed spec or code version (recorded in the file's history)");
   run_cmd->callback([] { campaign::run_campaign_process(run_opt); });
@@ -162,7 +162,7 @@ void register_campaign(CLI::App& app) {
 
   auto* keys =
       cmd->add_subcommand("keys", "List the scenario keys a pipeline accepts (axis, units, choices)");
-  static std::string keys_pipeline = "synthetic";
+  static std::string keys_pipeline = "lisa";
   keys->add_option("--pipeline", keys_pipeline, "Pipeline name");
   keys->callback([] { print_keys(keys_pipeline); });
 }

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -17,6 +18,8 @@
 #include "app/slurm_template.hpp"
 #include "campaign/campaign_spec.hpp"
 #include "campaign/journal.hpp"
+#include "campaign/limits.hpp"
+#include "campaign/output_paths.hpp"
 #include "campaign/plan.hpp"
 #include "core/error.hpp"
 
@@ -30,16 +33,19 @@ struct SubmitOptions {
   std::string spec, out, time = "01:00:00", partition, account, launcher = "srun", template_path, site_setup,
                          job_name;
   int nodes = 1, ntasks = 2, max_chain = 10, drain_seconds = 300;
-  bool resume = false, dry_run = false;
+  bool resume = false, dry_run = false, allow_large = false;
 };
+
+constexpr long max_days = 36500;  // --time: a century is far above any cluster's limit
 
 // SLURM time limit [D-]HH:MM:SS in seconds, rounded up to whole minutes as SLURM does.
 long time_limit_seconds(const std::string& t) {
-  static const std::regex re(R"(^(?:(\d+)-)?(\d{1,2}):(\d{2}):(\d{2})$)");
+  static const std::regex re(R"(^(?:(\d{1,5})-)?(\d{1,2}):(\d{2}):(\d{2})$)");
   std::smatch m;
   if (!std::regex_match(t, m, re) || std::stoi(m[3]) > 59 || std::stoi(m[4]) > 59 ||
-      (m[1].matched && std::stoi(m[2]) > 23))
-    throw InputError("--time '" + t + "': expected HH:MM:SS or D-HH:MM:SS (minutes and seconds 0-59)");
+      (m[1].matched && (std::stoi(m[2]) > 23 || std::stol(m[1]) > max_days)))
+    throw InputError("--time '" + t + "': expected HH:MM:SS or D-HH:MM:SS (days 0-" +
+                     std::to_string(max_days) + ", hours 0-23 after a day count, minutes and seconds 0-59)");
   const long days = m[1].matched ? std::stol(m[1]) : 0;
   const long s = ((days * 24 + std::stol(m[2])) * 60 + std::stol(m[3])) * 60 + std::stol(m[4]);
   if (s <= 0) throw InputError("--time '" + t + "': must be positive");
@@ -71,6 +77,19 @@ std::string read_text(const std::string& path, const std::string& what) {
   return ss.str();
 }
 
+// --job-name goes into a #SBATCH line: letters, digits and - _ . only (a newline would end the line).
+void check_job_name(const std::string& name) {
+  const bool ok = !name.empty() && name.size() <= 64 && std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
+  });
+  if (!ok) {
+    std::string shown;  // control characters escaped, so the message stays one line
+    for (char c : name)
+      shown += c == '\n' ? "\\n" : std::iscntrl(static_cast<unsigned char>(c)) ? "?" : std::string(1, c);
+    throw InputError("--job-name '" + shown + "': allowed: 1-64 letters, digits, '-', '_' or '.'");
+  }
+}
+
 std::string job_name_for(const std::string& campaign_name) {
   std::string n = "ttlsim-";
   for (char c : campaign_name)
@@ -91,7 +110,7 @@ std::string render(std::string text, const std::map<std::string, std::string>& v
         source + ":" + std::to_string(line) + ": unknown placeholder " +
         text.substr(at, text.find("}}", at) == std::string::npos ? 2 : text.find("}}", at) + 2 - at) +
         " (known: JOB_NAME NODES NTASKS TIME DRAIN_SECONDS PARTITION_LINE ACCOUNT_LINE TTLSIM SPEC OUT "
-        "STATE_DIR SCRIPT MAX_CHAIN FIRST_RESUMES SITE_SETUP LAUNCH)");
+        "STATE_DIR SCRIPT MAX_CHAIN FIRST_RESUMES RUN_FLAGS SITE_SETUP LAUNCH)");
   }
   return text;
 }
@@ -105,9 +124,16 @@ std::string utc_now() {
 
 void submit(const SubmitOptions& o) {
   // Everything is checked before anything is written or queued.
+  campaign::check_output_paths(o.out.empty() ? o.out : fs::absolute(o.out).lexically_normal().string());
+  if (!o.job_name.empty()) check_job_name(o.job_name);
   const auto spec = campaign::read_campaign_spec(o.spec);
+  if (!o.allow_large) campaign::refuse_large(o.spec, campaign::large_spec_reasons(spec));
   const auto plan = campaign::make_plan(spec);
   if (plan.tasks.empty()) throw InputError(o.spec + ": the campaign has no tasks");
+  // A compute node's memory is checked by the job's own run; this machine's says nothing of it.
+  if (!o.allow_large)
+    campaign::refuse_large(o.spec,
+                           campaign::large_plan_reasons(plan, std::numeric_limits<double>::infinity()));
 
   if (o.nodes < 1) throw InputError("--nodes " + std::to_string(o.nodes) + ": must be ≥ 1");
   if (o.ntasks < o.nodes)
@@ -134,6 +160,12 @@ void submit(const SubmitOptions& o) {
     throw InputError("--launcher '" + o.launcher + "': allowed values are srun (srun --mpi=pmix) and mpirun");
   double longest_unit = 0;
   for (const auto& u : plan.units) longest_unit = std::max(longest_unit, u.cost_seconds);
+  if (longest_unit > static_cast<double>(limit))
+    throw InputError(
+        fmt::format("--time {}: shorter than the plan's longest work unit ({:.0f} s estimated), which could "
+                    "never finish; "
+                    "allowed: a time limit of at least {:.0f} s",
+                    o.time, longest_unit, std::ceil(longest_unit)));
   if (longest_unit > o.drain_seconds)
     spdlog::warn(
         "the longest work unit is estimated at {:.0f} s, more than --drain-seconds {}: a drain may not end "
@@ -142,8 +174,6 @@ void submit(const SubmitOptions& o) {
 
   const fs::path out = fs::absolute(o.out).lexically_normal();
   check_path(out.string(), "--out");
-  if (!fs::is_directory(out.parent_path()))
-    throw InputError("--out " + o.out + ": folder " + out.parent_path().string() + " does not exist");
   const std::string journal = campaign::journal_path(out.string());
   if (!o.resume && (fs::exists(out) || fs::exists(journal)))
     throw InputError("--out " + o.out + ": a campaign already exists there (" +
@@ -193,6 +223,7 @@ void submit(const SubmitOptions& o) {
               {"SCRIPT", shell_quote(script.string())},
               {"MAX_CHAIN", std::to_string(o.max_chain)},
               {"FIRST_RESUMES", o.resume ? "1" : "0"},
+              {"RUN_FLAGS", o.allow_large ? "--allow-large" : ""},
               {"SITE_SETUP", setup},
               {"LAUNCH", launch}},
              tmpl_source);
@@ -261,6 +292,8 @@ void register_slurm(CLI::App& app) {
   sub->add_option("--job-name", o.job_name, "Job name (default: ttlsim-<campaign name>)");
   sub->add_flag("--resume", o.resume, "The first job resumes (or extends) the campaign already in --out");
   sub->add_flag("--dry-run", o.dry_run, "Print the rendered batch script; write and queue nothing");
+  sub->add_flag("--allow-large", o.allow_large,
+                "Submit (and run) a campaign above the size limits (docs/campaign-spec.md, \"Size limits\")");
   sub->callback([] { submit(o); });
 
   auto* jobs = cmd->add_subcommand("jobs", "List a campaign's SLURM jobs with their squeue state");

@@ -3,8 +3,10 @@
 #include <iostream>
 
 #include "app/commands.hpp"
+#include "campaign/synthetic_pipeline.hpp"
 #include "campaign/tools.hpp"
 #include "core/error.hpp"
+#include "io/hdf5_file.hpp"
 
 namespace ttlsim::app {
 
@@ -16,6 +18,8 @@ void register_validate(CLI::App& app) {
     const auto problems = campaign::validate_results(file);
     if (problems.empty()) {
       std::cout << file << ": valid (ttlsim-campaign-results schema v1)\n";
+      if (campaign::is_test_double(io::File::open(file, io::Mode::read).attr_string("/", "pipeline")))
+        std::cout << file << ": " << campaign::test_double_warning << "\n";
       return;
     }
     for (const auto& p : problems) std::cerr << p << "\n";

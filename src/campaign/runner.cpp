@@ -21,6 +21,8 @@
 #include "campaign/campaign_spec.hpp"
 #include "campaign/execute.hpp"
 #include "campaign/journal.hpp"
+#include "campaign/limits.hpp"
+#include "campaign/output_paths.hpp"
 #include "campaign/plan.hpp"
 #include "campaign/provenance.hpp"
 #include "campaign/results_file.hpp"
@@ -123,12 +125,8 @@ std::string describe_dropped(const Plan& old_plan, const std::set<std::string>& 
 }
 
 Preflight preflight(const RunOptions& opt, const CampaignSpec& spec, const Plan& plan) {
+  check_output_paths(opt.out);
   const fs::path out(opt.out);
-  const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
-  if (!fs::is_directory(dir))
-    throw InputError(opt.out + ": output folder " + dir.string() + " does not exist");
-  if (::access(dir.c_str(), W_OK) != 0)
-    throw InputError(opt.out + ": output folder " + dir.string() + " is not writable");
 
   Preflight p;
   p.journal = read_journal(journal_path(opt.out));
@@ -249,11 +247,67 @@ double cpu_seconds() {
          1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
 }
 
+// Work left, as pending_units() orders it.
+using Queue = std::deque<std::pair<std::size_t, std::vector<std::size_t>>>;
+
+// The scheduler's memory limit: a unit starts on a worker only while the estimated memory of the
+// units running on the worker's node plus its own fits the node's memory (each worker reports
+// its node and node_memory_bytes() when it joins); a node with nothing running takes any unit.
+class NodeMemory {
+ public:
+  NodeMemory(const Plan& plan, const Queue& queue) : plan_(plan) {
+    for (const auto& [u, ids] : queue) queued_.insert(plan.units[u].memory_bytes);
+  }
+  void join(int worker, const nlohmann::json& hello) {
+    node_of_[worker] = hello.at("node").get<std::string>();
+    Node& n = nodes_[node_of_[worker]];
+    n.memory = std::max(n.memory, hello.at("memory").get<double>());
+  }
+  // The first unit in scheduling order that fits worker's node, or queue.end().
+  Queue::iterator next_for(int worker, Queue& queue) const {
+    const Node& n = nodes_.at(node_of_.at(worker));
+    auto fits = [&](double bytes) { return n.running == 0 || n.used + bytes <= n.memory; };
+    if (queued_.empty() || !fits(*queued_.begin())) return queue.end();
+    return std::find_if(queue.begin(), queue.end(),
+                        [&](const auto& q) { return fits(plan_.units[q.first].memory_bytes); });
+  }
+  void start(int worker, std::size_t unit) {
+    const double bytes = plan_.units[unit].memory_bytes;
+    queued_.erase(queued_.find(bytes));
+    Node& n = nodes_.at(node_of_.at(worker));
+    n.used += bytes;
+    most_at_once_ = std::max(most_at_once_, ++n.running);
+  }
+  void finish(int worker, std::size_t unit) {
+    Node& n = nodes_.at(node_of_.at(worker));
+    n.used -= plan_.units[unit].memory_bytes;
+    --n.running;
+  }
+  int most_at_once() const { return most_at_once_; }
+
+ private:
+  struct Node {
+    double memory = 0, used = 0;
+    int running = 0;
+  };
+  const Plan& plan_;
+  std::multiset<double> queued_;  // memory of the queued units (the smallest first)
+  std::map<int, std::string> node_of_;
+  std::map<std::string, Node> nodes_;
+  int most_at_once_ = 0;
+};
+
 void worker_loop(const Plan& plan, const CampaignSpec& spec, const std::string& out, int run, int rank,
                  spdlog::logger& log) {
   const TaskPipeline& pipe = spec.task_pipeline();
   const ExecuteOptions eo{spec.retries, spec.time_budget, run, rank, out};
-  send_text("", 0, tag_ready);
+  char node[MPI_MAX_PROCESSOR_NAME];
+  int node_length = 0;
+  MPI_Get_processor_name(node, &node_length);
+  send_text(nlohmann::json{{"node", std::string(node, static_cast<std::size_t>(node_length))},
+                           {"memory", node_memory_bytes()}}
+                .dump(),
+            0, tag_ready);
   for (;;) {
     MPI_Status st;
     const std::string msg = receive_polling(0, st);
@@ -291,7 +345,9 @@ void run_campaign(const RunOptions& opt) {
   if (rank == 0) {
     try {
       spec = read_campaign_spec(opt.spec_path);
+      if (!opt.allow_large) refuse_large(opt.spec_path, large_spec_reasons(*spec));
       plan = make_plan(*spec);
+      if (!opt.allow_large) refuse_large(opt.spec_path, large_plan_reasons(*plan, node_memory_bytes()));
       text = spec->text;
     } catch (...) {
       failure = std::current_exception();
@@ -384,15 +440,22 @@ void run_campaign(const RunOptions& opt) {
     std::map<int, std::size_t> busy;
     std::set<int> stopped;
     bool drain_logged = false;
+    NodeMemory memory(*plan, queue);
     auto dispatch = [&] {
-      while (!g_drain && !idle.empty() && !queue.empty()) {
-        const int w = *idle.begin();
-        idle.erase(idle.begin());
-        auto [u, ids] = queue.front();
-        queue.pop_front();
+      for (auto it = idle.begin(); !g_drain && it != idle.end() && !queue.empty();) {
+        const int w = *it;
+        const auto next = memory.next_for(w, queue);
+        if (next == queue.end()) {
+          ++it;
+          continue;
+        }
+        auto [u, ids] = *next;
+        queue.erase(next);
+        it = idle.erase(it);
         note_dispatch(jc, *journal, dispatch_entry(*plan, ids, pf.run, w));
         send_text(nlohmann::json{{"unit", u}, {"tasks", ids}}.dump(), w, tag_work);
         busy[w] = u;
+        memory.start(w, u);
       }
     };
     for (;;) {
@@ -428,7 +491,10 @@ void run_campaign(const RunOptions& opt) {
               log->warn("task {} failed on rank {}: {}", recs.back().task_id, st.MPI_SOURCE,
                         recs.back().error);
           }
+          memory.finish(st.MPI_SOURCE, busy.at(st.MPI_SOURCE));
           busy.erase(st.MPI_SOURCE);
+        } else {
+          memory.join(st.MPI_SOURCE, nlohmann::json::parse(msg));
         }
         idle.insert(st.MPI_SOURCE);
       } while (try_receive(MPI_ANY_SOURCE, MPI_ANY_TAG, st, msg));
@@ -438,6 +504,7 @@ void run_campaign(const RunOptions& opt) {
       if (!recs.empty()) store(jc, *journal, std::move(recs));
       log_progress(*log, c, false, spec->progress_interval);
     }
+    log->info("at most {} unit(s) ran at once on one node (memory limit)", memory.most_at_once());
   }
   log_progress(*log, c, true, spec->progress_interval);
   const double wall = std::chrono::duration<double>(Clock::now() - c.start).count();

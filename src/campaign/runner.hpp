@@ -12,6 +12,7 @@ struct RunOptions {
   std::string out;
   bool resume = false;
   bool force_new_version = false;
+  bool allow_large = false;  // run above the size limits (campaign/limits.hpp)
 };
 
 // The campaign ended with tasks left (drained by SIGUSR1): exit code 3, --resume completes it.

@@ -18,6 +18,7 @@
 #include "campaign/journal.hpp"
 #include "campaign/plan.hpp"
 #include "campaign/schema_text.hpp"
+#include "campaign/synthetic_pipeline.hpp"
 #include "core/error.hpp"
 #include "io/hdf5_file.hpp"
 
@@ -135,10 +136,17 @@ void print_status(const std::string& results_path, bool json, std::ostream& out)
   }
   const std::string state = running ? "running" : ended ? "stopped" : "interrupted";
   if (json) {
-    nlohmann::json j{
-        {"campaign", spec.name}, {"results", results_path}, {"state", state},
-        {"run", last.at("run")}, {"mode", last.at("mode")}, {"total", all.total},
-        {"done", all.done},      {"failed", all.failed},    {"pending", all.total - all.done - all.failed}};
+    nlohmann::json j{{"campaign", spec.name},
+                     {"results", results_path},
+                     {"state", state},
+                     {"run", last.at("run")},
+                     {"mode", last.at("mode")},
+                     {"total", all.total},
+                     {"done", all.done},
+                     {"failed", all.failed},
+                     {"pending", all.total - all.done - all.failed},
+                     {"pipeline", spec.pipeline},
+                     {"test_double", is_test_double(spec.pipeline)}};
     nlohmann::json sc = nlohmann::json::array();
     for (std::size_t s = 0; s < rows.size(); ++s) {
       nlohmann::json k = nlohmann::json::object();
@@ -156,6 +164,7 @@ void print_status(const std::string& results_path, bool json, std::ostream& out)
   }
   out << "campaign '" << spec.name << "' (" << results_path << "): " << state << ", run "
       << last.at("run").get<int>() << " (" << last.at("mode").get<std::string>() << ")\n";
+  if (is_test_double(spec.pipeline)) out << test_double_warning << "\n";
   out << "total: done " << all.done << "/" << all.total << ", failed " << all.failed << ", pending "
       << all.total - all.done - all.failed << "\n";
   for (std::size_t s = 0; s < rows.size(); ++s) {
@@ -186,7 +195,10 @@ void export_csv(const std::string& results_path, std::ostream& out) {
 
   out << "task_id,scenario,seed_index,status";
   for (const auto& k : keys) out << "," << csv_field(k);
-  out << ",estimator,rms_m_per_rad,rms_eta_m_per_rad,rms_phi_m_per_rad,rms_rel,lambda,error\n";
+  out << ",estimator,rms_m_per_rad,rms_eta_m_per_rad,rms_phi_m_per_rad,rms_rel,lambda,error,pipeline\n";
+  const std::string pipeline = f.attr_string("/", "pipeline");
+  const std::string pipeline_field =
+      csv_field(is_test_double(pipeline) ? pipeline + " (" + test_double_warning + ")" : pipeline);
   static const char* status_name[] = {"pending", "done", "failed"};
   for (const auto& e : estimators) {
     const std::string g = "tasks/estimators/" + e + "/";
@@ -202,7 +214,7 @@ void export_csv(const std::string& results_path, std::ostream& out) {
           << status_name[status[i] >= 0 && status[i] <= 2 ? status[i] : 0];
       for (const auto& k : keys) out << "," << csv_field(sc.contains(k) ? sc.at(k) : "");
       out << "," << e << "," << num(rms[i]) << "," << num(eta[i]) << "," << num(phi[i]) << "," << num(rel[i])
-          << "," << num(lam[i]) << "," << csv_field(errors[i]) << "\n";
+          << "," << num(lam[i]) << "," << csv_field(errors[i]) << "," << pipeline_field << "\n";
     }
   }
 }
