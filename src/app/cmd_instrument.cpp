@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli_checks.hpp"
 #include "app/commands.hpp"
 #include "core/constants.hpp"
 #include "core/error.hpp"
@@ -72,6 +73,7 @@ orbits::OrbitsConfig orbits_config(const InstrumentArgs& a) {
 }
 
 void run(const InstrumentArgs& a) {
+  refuse_campaign_results(a.out, "--out");
   if (!(a.duration > 0.0) || a.duration > 10.0 * constants::sidereal_year)
     throw InputError("--duration = " + std::to_string(a.duration) + " s, allowed (0, 10 years]");
   const Parameters params =
@@ -124,9 +126,8 @@ void register_instrument(CLI::App& app) {
   cmd->add_option("--oem", args->oem, "three CCSDS OEM files (spacecraft 1, 2, 3) instead of --orbits")
       ->expected(3);
   cmd->add_option("--duration", args->duration, "simulated time [s]")->capture_default_str();
-  cmd->add_option("--seed", args->seed, "seed index (task key of the noise streams)")->capture_default_str();
-  cmd->add_option("--campaign-seed", args->campaign_seed, "campaign seed of the noise streams")
-      ->capture_default_str();
+  add_unsigned_option(cmd, "--seed", args->seed, "seed index (task key of the noise streams)");
+  add_unsigned_option(cmd, "--campaign-seed", args->campaign_seed, "campaign seed of the noise streams");
   cmd->add_option("--params", args->params, "parameter file (default: params/lisa.toml)");
   cmd->add_option("--noises", args->noises,
                   "noises to simulate: all, none, laser, oms_isi, oms_rfi, oms_tmi, "

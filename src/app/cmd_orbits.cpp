@@ -16,6 +16,7 @@
 #include <tuple>
 #include <vector>
 
+#include "app/cli_checks.hpp"
 #include "app/commands.hpp"
 #include "core/error.hpp"
 #include "io/timeseries.hpp"
@@ -79,6 +80,7 @@ void write_orbit(io::File& f, const std::string& kind, const OrbitsArgs& a) {
 }
 
 void run(const OrbitsArgs& a) {
+  refuse_campaign_results(a.out, "--out");
   if (!(a.step > 0) || !std::isfinite(a.step))
     throw InputError("ttlsim orbits: --step " + std::to_string(a.step) + " s must be > 0");
   if (!(a.duration >= 0) || !std::isfinite(a.duration))

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli_checks.hpp"
 #include "app/commands.hpp"
 #include "core/error.hpp"
 #include "dsp/welch.hpp"
@@ -129,8 +130,17 @@ void run_psd(const PsdArgs& a) {
       throw InputError("--out '" + a.out + "': the file name must end in .csv, .h5 or .hdf5");
     }
   }
+  refuse_campaign_results(a.out, "--out");
   const dsp::Window window = dsp::window_from_name(a.window);
   const io::File f = io::File::open(a.file, io::Mode::read);
+  // A segment longer than the data is refused before the data is read.
+  auto check_nperseg = [&](std::size_t n, const std::string& what) {
+    if (a.nperseg > n)
+      throw InputError("--nperseg " + std::to_string(a.nperseg) + ": longer than the " + std::to_string(n) +
+                       " samples of " + what + " (allowed: 1.." + std::to_string(n) + ")");
+  };
+  if (f.is_dataset(a.dataset) && !f.shape(a.dataset).empty())
+    check_nperseg(f.shape(a.dataset)[0], "dataset '" + a.dataset + "'");
   std::vector<double> x = series(f, a);
   // Series whose group marks a valid range (e.g. TDI outputs: valid_first, valid_last) are
   // analysed on that range only: the samples outside it are edge fill, not data.
@@ -145,6 +155,7 @@ void run_psd(const PsdArgs& a) {
     x = std::vector<double>(x.begin() + static_cast<std::ptrdiff_t>(first),
                             x.begin() + static_cast<std::ptrdiff_t>(last));
     spdlog::info("psd: using the valid samples [{}, {}) marked on '{}'", first, last, group);
+    check_nperseg(x.size(), "the valid range of '" + a.dataset + "'");
   }
   const double fs = sampling_rate(f, a.dataset, a.fs);
   const std::string units = asd_units(f, a.dataset);

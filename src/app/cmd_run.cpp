@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli_checks.hpp"
 #include "app/commands.hpp"
 #include "campaign/single_task.hpp"
 #include "campaign/task_pipeline.hpp"
@@ -92,9 +93,11 @@ nlohmann::json to_json(const pipeline::TaskResult& r, const campaign::SingleTask
 }
 
 void run(const RunArgs& a) {
+  refuse_campaign_results(a.out, "--out");
   const pipeline::TaskPipeline& p = campaign::find_pipeline("lisa");
   const pipeline::Scenario values = campaign::read_scenario_file(a.config, a.set, p);
   const campaign::SingleTask task = campaign::single_task(p, values, a.campaign_seed, a.seed);
+  p.validate(task.sim.values, task.analysis.values);
   const pipeline::SimConfig sim_cfg = pipeline::sim_config(task.sim.values);
   pipeline::AnalysisRequest req;
   req.config = pipeline::analysis_config(task.analysis.values);
@@ -147,11 +150,12 @@ void register_run(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("run", "One task end to end: closed loop, instrument, TDI, TTL fit");
   cmd->add_option("--config", args->config,
                   "scenario file (TOML of scenario keys; see `ttlsim campaign keys`)")
-      ->required();
+      ->required()
+      ->check(readable_file);
   cmd->add_option("--set", args->set,
                   "override a key: dotted.key=TOML-literal, a bare word is a string (repeatable)");
-  cmd->add_option("--seed", args->seed, "seed index")->capture_default_str();
-  cmd->add_option("--campaign-seed", args->campaign_seed, "campaign seed")->capture_default_str();
+  add_unsigned_option(cmd, "--seed", args->seed, "seed index");
+  add_unsigned_option(cmd, "--campaign-seed", args->campaign_seed, "campaign seed");
   cmd->add_option("--out", args->out, "write the TaskResult (and spectra) to this HDF5 file");
   cmd->add_flag("--save-timeseries", args->save_timeseries, "add every 4 Hz series to --out");
   cmd->add_flag("--json", args->json, "print the result as one JSON object on one line on stdout");

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli_checks.hpp"
 #include "app/commands.hpp"
 #include "closedloop/constellation.hpp"
 #include "closedloop/simulation_config.hpp"
@@ -38,6 +39,7 @@ struct SimulateArgs {
 };
 
 void run(const SimulateArgs& a) {
+  refuse_campaign_results(a.out, "--out");
   const closedloop::SimulationConfig sc = closedloop::load_simulation_config(a.config, a.set);
   const std::filesystem::path params_file = sc.params.empty() ? default_parameter_path() : sc.params;
   closedloop::ConstellationConfig cfg;
@@ -100,11 +102,11 @@ void register_simulate(CLI::App& app) {
       app.add_subcommand("simulate", "Closed-loop simulation of the three spacecraft (SimProducts)");
   cmd->add_option("--config", args->config,
                   "simulation config (TOML: duration, params, dws_noise, [orbits], ...)")
-      ->required();
+      ->required()
+      ->check(readable_file);
   cmd->add_option("--set", args->set, "override a config key: dotted.key=TOML-literal (repeatable)");
-  cmd->add_option("--seed", args->seed, "seed index (task key of the noise streams)")->capture_default_str();
-  cmd->add_option("--campaign-seed", args->campaign_seed, "campaign seed of the noise streams")
-      ->capture_default_str();
+  add_unsigned_option(cmd, "--seed", args->seed, "seed index (task key of the noise streams)");
+  add_unsigned_option(cmd, "--campaign-seed", args->campaign_seed, "campaign seed of the noise streams");
   cmd->add_option("--out", args->out, "output HDF5 file")->capture_default_str();
   cmd->callback([args] { run(*args); });
 }

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli_checks.hpp"
 #include "app/commands.hpp"
 #include "core/error.hpp"
 #include "io/hdf5_file.hpp"
@@ -58,6 +59,10 @@ PerMosa<std::vector<double>> read_links(const io::File& f, const std::string& gr
 void run(const TdiArgs& a) {
   check_order(a.order, "--order");
   check_order(a.delay_order, "--delay-order");
+  if (a.out.empty())
+    refuse_campaign_results(a.file, "FILE (written in place without --out)");
+  else
+    refuse_campaign_results(a.out, "--out");
   io::File in = io::File::open(a.file, a.out.empty() ? io::Mode::read_write : io::Mode::read);
   const std::string isi_group = a.group + "/isi";
   const TimeGrid grid = io::read_time_grid(in, isi_group);

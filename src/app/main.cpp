@@ -6,6 +6,7 @@
 #include <exception>
 #include <iostream>
 
+#include "app/cli_checks.hpp"
 #include "app/commands.hpp"
 #include "core/error.hpp"
 
@@ -27,6 +28,9 @@ int main(int argc, char** argv) {
   ttlsim::app::register_tdi(app);
   ttlsim::app::register_instrument(app);
 
+  // A usage error is one line, like every other bad input.
+  app.failure_message(
+      [](const CLI::App*, const CLI::Error& e) { return std::string(e.what()) + " (see --help)\n"; });
   auto logger = spdlog::stderr_color_mt("ttlsim");
   spdlog::set_default_logger(logger);
   app.parse_complete_callback([&] {
@@ -36,6 +40,7 @@ int main(int argc, char** argv) {
                                        : spdlog::level::info);
   });
   try {
+    ttlsim::app::check_command_words(app, argc, argv);
     app.parse(argc, argv);
     if (argc == 1) std::cout << app.help();
   } catch (const CLI::ParseError& e) {

@@ -1,6 +1,7 @@
 #include "campaign/scenario_toml.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -159,6 +160,8 @@ toml::table parse_toml(const std::string& text, const std::string& source) {
 }
 
 std::string read_text_file(const std::string& path, const std::string& what) {
+  if (std::filesystem::is_directory(path))
+    throw InputError(path + ": is a directory, not a " + what + " (give the file's path)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot read the " + what + " (missing or unreadable)");
   std::ostringstream ss;
