@@ -29,12 +29,16 @@ Spec spec_of(const pipeline::Scenario& values, const std::string& canonical, std
   return s;
 }
 
-// The pipeline's plan-time check of one scenario; errors name the spec and the scenario's own
-// values (explicit scenario and grid point).
-void validate_scenario(const TaskPipeline& pipe, const CampaignSpec& spec, const PlannedScenario& sc,
-                       std::size_t index, const pipeline::Scenario& point) {
+// One scenario resolved and checked by the pipeline (its own cross-key rules, then validate());
+// errors name the spec and the scenario's own values (explicit scenario and grid point).
+PlannedScenario checked_scenario(const TaskPipeline& pipe, const CampaignSpec& spec, std::size_t index,
+                                 const pipeline::Scenario& point) {
   try {
+    pipeline::Scenario values = spec.base;
+    for (const auto& [k, v] : point) values[k] = v;
+    PlannedScenario sc = resolve_scenario(pipe, values);
     pipe.validate(sc.simulation, sc.analysis);
+    return sc;
   } catch (const InputError& e) {
     std::string where = canonical_text(point);
     std::replace(where.begin(), where.end(), '\n', ' ');
@@ -90,10 +94,6 @@ Plan make_plan(const CampaignSpec& spec, const std::string* result_version) {
   plan.spectra_seeds = spec.spectra_seeds;
   plan.timeseries_seeds = spec.timeseries_seeds;
 
-  auto overlay = [](pipeline::Scenario s, const pipeline::Scenario& top) {
-    for (const auto& [k, v] : top) s[k] = v;
-    return s;
-  };
   const std::vector<pipeline::Scenario> explicit_list =
       spec.scenarios.empty() ? std::vector<pipeline::Scenario>{{}} : spec.scenarios;
 
@@ -112,8 +112,7 @@ Plan make_plan(const CampaignSpec& spec, const std::string* result_version) {
         point[axis.key] = axis.values[rest % axis.values.size()];
         rest /= axis.values.size();
       }
-      PlannedScenario sc = resolve_scenario(pipe, overlay(spec.base, point));
-      validate_scenario(pipe, spec, sc, plan.scenarios.size(), point);
+      PlannedScenario sc = checked_scenario(pipe, spec, plan.scenarios.size(), point);
       auto [it, inserted] = sim_index.emplace(sc.simulation_canonical, plan.simulations.size());
       if (inserted) plan.simulations.push_back(sc.simulation_canonical);
       sc.simulation_index = it->second;

@@ -223,3 +223,11 @@ TEST(CampaignPlan, LisaFilterAndFitWindowMustFitTheDuration) {
   EXPECT_NE(e.find("key 'maneuver.start' = 3000 s"), std::string::npos) << e;
   EXPECT_EQ(plan_error_of(lisa + "[base]\nduration = 20000\nfit.window = [2000, 19000]\n"), "");
 }
+
+TEST(CampaignPlan, ThePipelinesOwnKeyRulesNameTheSpecAndScenarioToo) {
+  const std::string e = plan_error_of(
+      "[campaign]\nname = \"l\"\nseed = 1\nseeds = 1\npipeline = \"lisa\"\n[base]\nfilter.f_low = 0.08\n");
+  EXPECT_NE(e.find("spec.toml: scenario 0: LISA pipeline: filter.f_low must be below filter.f_high"),
+            std::string::npos)
+      << e;
+}
