@@ -29,6 +29,16 @@ void print_plan(const std::string& path, bool json, bool allow_large) {
     if (!allow_large) {
       spdlog::warn(
           "{}: the grid is not expanded (plan with --allow-large to expand it and see its estimates)", path);
+      if (json)
+        std::cout << nlohmann::json{{"campaign", spec.name},
+                                    {"pipeline", spec.pipeline},
+                                    {"tasks", campaign::count_tasks(spec)},
+                                    {"expanded", false}}
+                         .dump()
+                  << "\n";
+      else
+        std::cout << "campaign '" << spec.name << "' (" << path << "): " << campaign::count_tasks(spec)
+                  << " tasks, not expanded (--allow-large expands it)\n";
       return;
     }
   }

@@ -58,6 +58,7 @@ expect_refused "huge.toml: key 'grid': scenarios × grid points × seeds exceeds
 expect_refused "exceeds 2^64 tasks" "$TTLSIM" campaign run huge.toml --out new.h5 --allow-large
 "$TTLSIM" campaign plan large.toml > out.txt 2> err.txt || fail "plan of a large campaign failed"
 grep -qF "2400000 tasks (scenarios × grid points × seeds) is above the limit of 1000000" err.txt || fail "no large warning"
+grep -qF "2400000 tasks, not expanded" out.txt || fail "plan of a large campaign did not print its task count"
 expect_refused "large.toml: a large campaign: 2400000 tasks" "$TTLSIM" campaign run large.toml --out new.h5
 TTLSIM_NODE_MEMORY_BYTES=1000 "$TTLSIM" campaign plan good.toml 2> err.txt > /dev/null
 grep -qF "estimated memory per worker" err.txt || fail "plan did not warn about memory"
