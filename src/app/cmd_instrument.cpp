@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli_checks.hpp"
 #include "app/commands.hpp"
 #include "app/output_provenance.hpp"
 #include "campaign/single_task.hpp"
@@ -32,6 +33,7 @@ struct InstrumentArgs {
 };
 
 void run(const InstrumentArgs& a) {
+  refuse_campaign_results(a.out, "--out");
   const pipeline::TaskPipeline& p = campaign::find_pipeline("lisa");
   // The same resolution and noise key as `ttlsim run` and campaign task `seed` of this scenario.
   const campaign::SingleTask task =
@@ -79,14 +81,14 @@ void register_instrument(CLI::App& app) {
       "Beatnotes and delays of a scenario (instrument noises only, no jitter): the instrument "
       "stage of `ttlsim run`");
   cmd->add_option(
-      "--config", args->config,
-      "scenario file (the keys of `ttlsim run`: duration, orbits, noise.*, params, ...); none: the "
-      "defaults");
+         "--config", args->config,
+         "scenario file (the keys of `ttlsim run`: duration, orbits, noise.*, params, ...); none: the "
+         "defaults")
+      ->check(readable_file);
   cmd->add_option("--set", args->set, "override a scenario key: dotted.key=TOML-literal (repeatable)");
-  cmd->add_option("--seed", args->seed,
-                  "seed index: the noise of campaign task `seed` and of `ttlsim run --seed`")
-      ->capture_default_str();
-  cmd->add_option("--campaign-seed", args->campaign_seed, "campaign seed")->capture_default_str();
+  add_unsigned_option(cmd, "--seed", args->seed,
+                      "seed index: the noise of campaign task `seed` and of `ttlsim run --seed`");
+  add_unsigned_option(cmd, "--campaign-seed", args->campaign_seed, "campaign seed");
   cmd->add_option("--out", args->out, "output HDF5 file")->capture_default_str();
   cmd->callback([args] { run(*args); });
 }

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli_checks.hpp"
 #include "app/commands.hpp"
 #include "app/output_provenance.hpp"
 #include "campaign/single_task.hpp"
@@ -49,6 +50,7 @@ void report_unused(const pipeline::Scenario& values, const pipeline::TaskPipelin
 }
 
 void run(const SimulateArgs& a) {
+  refuse_campaign_results(a.out, "--out");
   const pipeline::TaskPipeline& p = campaign::find_pipeline("lisa");
   const pipeline::Scenario values = campaign::read_scenario_file(a.config, a.set, p);
   report_unused(values, p);
@@ -108,13 +110,12 @@ void register_simulate(CLI::App& app) {
       app.add_subcommand("simulate", "Closed-loop simulation of the three spacecraft (SimProducts)");
   cmd->add_option("--config", args->config,
                   "scenario file (the keys of `ttlsim run` and a campaign's [base]; analysis keys are "
-                  "accepted and reported as unused); none: the defaults");
-  cmd->add_option("--set", args->set, "override a config key: dotted.key=TOML-literal (repeatable)");
-  cmd->add_option("--seed", args->seed,
-                  "seed index: the noise of campaign task `seed` and of `ttlsim run --seed`")
-      ->capture_default_str();
-  cmd->add_option("--campaign-seed", args->campaign_seed, "campaign seed of the noise streams")
-      ->capture_default_str();
+                  "accepted and reported as unused); none: the defaults")
+      ->check(readable_file);
+  cmd->add_option("--set", args->set, "override a scenario key: dotted.key=TOML-literal (repeatable)");
+  add_unsigned_option(cmd, "--seed", args->seed,
+                      "seed index: the noise of campaign task `seed` and of `ttlsim run --seed`");
+  add_unsigned_option(cmd, "--campaign-seed", args->campaign_seed, "campaign seed");
   cmd->add_option("--out", args->out, "output HDF5 file")->capture_default_str();
   cmd->callback([args] { run(*args); });
 }

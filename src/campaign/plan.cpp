@@ -39,7 +39,37 @@ std::string canonical_of(const TaskPipeline& pipe, const pipeline::Scenario& s, 
   return canonical_text(kept);
 }
 
+// One scenario resolved and checked by the pipeline (its own cross-key rules, then validate());
+// errors name the spec and the scenario's own values (explicit scenario and grid point).
+PlannedScenario checked_scenario(const TaskPipeline& pipe, const CampaignSpec& spec, std::size_t index,
+                                 const pipeline::Scenario& point, const InputResolver& resolver) {
+  try {
+    pipeline::Scenario values = spec.base;
+    for (const auto& [k, v] : point) values[k] = v;
+    PlannedScenario sc = resolve_scenario(pipe, values, resolver);
+    pipe.validate(sc.simulation, sc.analysis);
+    return sc;
+  } catch (const InputError& e) {
+    std::string where = canonical_text(point);
+    std::replace(where.begin(), where.end(), '\n', ' ');
+    while (!where.empty() && where.back() == ' ') where.pop_back();
+    throw InputError(spec.path + ": scenario " + std::to_string(index) +
+                     (where.empty() ? std::string() : " {" + where + "}") + ": " + e.what());
+  }
+}
 }  // namespace
+
+std::uint64_t count_tasks(const CampaignSpec& spec) {
+  std::uint64_t n = spec.scenarios.empty() ? 1 : spec.scenarios.size();
+  auto times = [&](std::uint64_t factor) {
+    if (__builtin_mul_overflow(n, factor, &n))
+      throw InputError(spec.path + ": key 'grid': scenarios × grid points × seeds exceeds 2^64 tasks " +
+                       "(allowed: a grid whose task count fits 64 bits; far fewer run in practice)");
+  };
+  for (const auto& axis : spec.grid) times(axis.values.size());
+  times(spec.n_seeds);
+  return n;
+}
 
 PlannedInputs planned_inputs(pipeline::ResolvedInputs resolved) {
   PlannedInputs p;
@@ -149,28 +179,25 @@ Plan make_plan(const CampaignSpec& spec, const std::string* result_version, cons
   plan.spectra_seeds = spec.spectra_seeds;
   plan.timeseries_seeds = spec.timeseries_seeds;
 
-  auto overlay = [](pipeline::Scenario s, const pipeline::Scenario& top) {
-    for (const auto& [k, v] : top) s[k] = v;
-    return s;
-  };
   const std::vector<pipeline::Scenario> explicit_list =
       spec.scenarios.empty() ? std::vector<pipeline::Scenario>{{}} : spec.scenarios;
 
+  count_tasks(spec);  // the overflow guard: every product below then fits
   std::size_t n_points = 1;
   for (const auto& axis : spec.grid) n_points *= axis.values.size();
 
   std::map<std::string, std::size_t> sim_index;
   for (const auto& ex : explicit_list) {
     for (std::size_t p = 0; p < n_points; ++p) {
-      pipeline::Scenario values = overlay(spec.base, ex);
+      pipeline::Scenario point = ex;
       // Mixed-radix digits of p, first axis slowest.
       std::size_t rest = p;
       for (std::size_t a = spec.grid.size(); a-- > 0;) {
         const auto& axis = spec.grid[a];
-        values[axis.key] = axis.values[rest % axis.values.size()];
+        point[axis.key] = axis.values[rest % axis.values.size()];
         rest /= axis.values.size();
       }
-      PlannedScenario sc = resolve_scenario(pipe, values, resolve);
+      PlannedScenario sc = checked_scenario(pipe, spec, plan.scenarios.size(), point, resolve);
       plan.inputs.emplace(sc.simulation_canonical, sc.inputs);
       const std::string identity = sc.simulation_keys + sc.inputs.digests;
       auto [it, inserted] = sim_index.emplace(identity, plan.simulations.size());
@@ -215,7 +242,8 @@ Plan make_plan(const CampaignSpec& spec, const std::string* result_version, cons
     u.cost_seconds =
         pipe.simulate_seconds(first.simulation) + pipe.analyse_seconds(first.simulation, variants);
     plan.cpu_seconds += u.cost_seconds;
-    plan.peak_memory_bytes = std::max(plan.peak_memory_bytes, pipe.peak_memory_bytes(first.simulation));
+    u.memory_bytes = pipe.peak_memory_bytes(first.simulation);
+    plan.peak_memory_bytes = std::max(plan.peak_memory_bytes, u.memory_bytes);
   }
   return plan;
 }
