@@ -1,5 +1,6 @@
 #include "campaign/scenario_toml.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -134,13 +135,38 @@ Value ScenarioKeys::convert(const KeySpec& ks, const toml::node& n, const std::s
   src_.fail(src_.pos_of(n), key, "unsupported kind");
 }
 
+void ScenarioKeys::set(const KeySpec& ks, const toml::node& n, const std::string& key,
+                       pipeline::Scenario& out) const {
+  const KeySpec* files = find(ks.path + "_files");
+  const toml::table* t = n.as_table();
+  if (!t || !files || ks.kind != Kind::string) {
+    out[ks.path] = convert(ks, n, key);
+    return;
+  }
+  if (t->size() != 1)
+    src_.fail(src_.pos_of(n), key,
+              "a table form must have one entry { CHOICE = FILES }, e.g. { oem = [\"1.oem\", \"2.oem\", "
+              "\"3.oem\"] }");
+  const auto entry = t->begin();  // toml++ iterators own the pair they yield: keep it alive
+  const std::string name(entry->first.str());
+  const toml::node& value = entry->second;
+  std::string choice = name;
+  std::replace(choice.begin(), choice.end(), '_', '-');
+  check_choice(src_, ks, choice, src_.pos_of(n), key);
+  out[ks.path] = choice;
+  if (value.is_string())
+    out[files->path] = std::vector<std::string>{src_.string(value, key + "." + name)};
+  else
+    out[files->path] = convert(*files, value, key + "." + name);
+}
+
 void ScenarioKeys::flatten(const toml::table& t, const std::string& prefix, const std::string& where_prefix,
                            pipeline::Scenario& out) const {
   for (auto&& [k, v] : t) {
     const std::string path = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
     const std::string key = where_prefix.empty() ? path : where_prefix + "." + path;
     if (const KeySpec* ks = find(path)) {
-      out[path] = convert(*ks, v, key);
+      set(*ks, v, key, out);
     } else if (v.is_table() && is_prefix(path)) {
       flatten(*v.as_table(), path, where_prefix, out);
     } else {

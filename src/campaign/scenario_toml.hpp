@@ -46,6 +46,12 @@ class ScenarioKeys {
   void check_range(const pipeline::KeySpec& ks, double x, SourcePos where, const std::string& key) const;
   // Convert a TOML node into the value of key ks (key: the name used in messages).
   pipeline::Value convert(const pipeline::KeySpec& ks, const toml::node& n, const std::string& key) const;
+  // Set key ks of out from n. A choice key K that has a companion key K_files may also be given as a
+  // one-entry table { CHOICE = FILES } (e.g. orbits = { oem = ["1.oem", "2.oem", "3.oem"] }): K
+  // becomes CHOICE (underscores read as hyphens: lisa_orbits → "lisa-orbits") and K_files the file or
+  // files (a string or an array of strings).
+  void set(const pipeline::KeySpec& ks, const toml::node& n, const std::string& key,
+           pipeline::Scenario& out) const;
   // Add every key of t (dotted keys or nested tables, both become dotted paths) to out, later
   // keys overriding earlier ones. Messages name the key as where_prefix.path (path alone when
   // where_prefix is empty).

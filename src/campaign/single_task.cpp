@@ -27,7 +27,7 @@ void apply_override(const std::string& text, const TaskPipeline& p, pipeline::Sc
     src.fail({}, key, "VALUE must be one TOML value (got '" + value + "')");
   const toml::node& node = *holder.get("v");
   if (const pipeline::KeySpec* ks = keys.find(key)) {
-    out[key] = keys.convert(*ks, node, key);
+    keys.set(*ks, node, key, out);
   } else if (node.is_table() && keys.is_prefix(key)) {
     keys.flatten(*node.as_table(), key, "", out);
   } else {

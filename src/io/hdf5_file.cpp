@@ -240,6 +240,22 @@ File File::open(const std::string& path, Mode mode, const MPI_Comm* comm) {
   return File(path, std::move(f), comm != nullptr);
 }
 
+File File::open_image(const std::string& bytes, const std::string& name) {
+  silence_hdf5_errors();
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS));
+  H5Pset_fapl_core(fapl.get(), 1 << 20, false);
+  if (bytes.empty() || H5Pset_file_image(fapl.get(), const_cast<char*>(bytes.data()), bytes.size()) < 0)
+    throw InputError("not an HDF5 file: '" + name + "'");
+  // The core driver refuses a name that exists on disk; the image's name is only a label.
+  const std::string label = "ttlsim-image:" + name;
+  Handle f(H5Fopen(label.c_str(), H5F_ACC_RDONLY, fapl.get()));
+  if (!f.valid()) {
+    H5Eclear2(H5E_DEFAULT);
+    throw InputError("not an HDF5 file: '" + name + "'" + hdf5_message());
+  }
+  return File(name, std::move(f), false);
+}
+
 std::string File::where(const std::string& object) const {
   std::string out(1, '\'');
   out += normalize(object);

@@ -70,6 +70,9 @@ class File {
   static File create(const std::string& path, Mode mode = Mode::truncate, const MPI_Comm* comm = nullptr);
   // Open an existing file (Mode::read or Mode::read_write); a missing file is an InputError.
   static File open(const std::string& path, Mode mode = Mode::read, const MPI_Comm* comm = nullptr);
+  // Open, read-only, a file whose bytes were read elsewhere (HDF5's core driver on a copy of
+  // bytes); name labels it in messages. Not an HDF5 image: an InputError naming it.
+  static File open_image(const std::string& bytes, const std::string& name);
 
   File(File&&) noexcept = default;
   File& operator=(File&&) noexcept = default;

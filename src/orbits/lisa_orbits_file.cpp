@@ -28,8 +28,11 @@ std::vector<double> to_paper_order(const std::vector<double>& file, std::size_t 
 
 }  // namespace
 
-LisaOrbitsFile::LisaOrbitsFile(const std::string& path, std::optional<double> epoch) : path_(path) {
-  const io::File f = io::File::open(path);
+LisaOrbitsFile::LisaOrbitsFile(const std::string& path, std::optional<double> epoch)
+    : LisaOrbitsFile(io::File::open(path), epoch) {}
+
+LisaOrbitsFile::LisaOrbitsFile(const io::File& f, std::optional<double> epoch) : path_(f.path()) {
+  const std::string& path = path_;
   if (f.has_attr("/", "version")) {
     const std::string v = f.attr_string("/", "version");
     if (!v.empty() && v[0] >= '0' && v[0] <= '1' && (v.size() == 1 || v[1] == '.'))

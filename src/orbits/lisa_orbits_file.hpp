@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "io/hdf5_file.hpp"
 #include "orbits/orbits.hpp"
 #include "orbits/piecewise_poly.hpp"
 
@@ -20,6 +21,8 @@ class LisaOrbitsFile final : public Orbits {
   // The simulation time of sample k is t0 + k·dt − epoch; the default epoch is the file's t0, so
   // simulation time 0 is the file's first sample (the paper's t0 = 0 s, App. A).
   explicit LisaOrbitsFile(const std::string& path, std::optional<double> epoch = std::nullopt);
+  // From a file opened elsewhere (e.g. from bytes read at plan time: io::File::open_image).
+  explicit LisaOrbitsFile(const io::File& f, std::optional<double> epoch = std::nullopt);
 
   double t_begin() const override { return t_first_; }
   double t_end() const override { return t_last_; }

@@ -118,6 +118,8 @@ std::unique_ptr<Orbits> make_orbits(const OrbitsConfig& c) {
     return std::make_unique<KeplerianOrbits>(p);
   }
   if (c.kind == "static") return std::make_unique<StaticOrbits>(c.keplerian.arm_length);
+  if (c.kind == "lisa-orbits-file" && !c.file_image.empty())
+    return std::make_unique<LisaOrbitsFile>(io::File::open_image(c.file_image, c.path), c.epoch);
   if (c.kind == "lisa-orbits-file") return std::make_unique<LisaOrbitsFile>(c.path, c.epoch);
   if (c.kind == "oem") {
     OemOptions o;

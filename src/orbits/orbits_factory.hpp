@@ -32,6 +32,7 @@ struct OrbitsConfig {
   std::string kind = "keplerian";
   KeplerianParameters keplerian;            // kind = keplerian (arm_length also for static)
   std::string path;                         // kind = lisa-orbits-file
+  std::string file_image;                   // kind = lisa-orbits-file: the file's bytes, when read elsewhere
   std::optional<double> epoch;              // kind = lisa-orbits-file: simulation time 0 [s]
   std::array<std::string, 3> oem_paths;     // kind = oem, spacecraft 1, 2, 3
   std::array<std::string, 3> oem_texts;     // kind = oem: the files' content, when read elsewhere

@@ -2,10 +2,14 @@
 
 #include <charconv>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 
 #include "core/data_roots.hpp"
 #include "core/error.hpp"
 #include "core/toml_canonical.hpp"
+#include "io/hdf5_file.hpp"
+#include "orbits/lisa_orbits_file.hpp"
 #include "orbits/oem_orbits.hpp"
 
 namespace ttlsim::pipeline {
@@ -30,10 +34,28 @@ std::string orbit_model(const orbits::OrbitsConfig& o) {
     return "oem epoch=" + o.oem_epoch +
            " frame=" + (o.oem_frame == orbits::OemFrame::ecliptic ? "ecliptic" : "file") +
            " shapiro=" + (o.shapiro ? "true" : "false");
+  if (o.kind == "lisa-orbits-file") return "lisa-orbits-file epoch=" + (o.epoch ? num(*o.epoch) : "file-t0");
   const auto& k = o.keplerian;
   return o.kind + " arm_length=" + num(k.arm_length) + " semi_major_axis=" + num(k.semi_major_axis) +
          " lambda1=" + num(k.lambda1) + " m1=" + num(k.m1) + " t_init=" + num(k.t_init) +
          " shapiro=" + (o.shapiro ? "true" : "false");
+}
+
+// orbits_files must hold exactly n files for this orbits kind.
+void require_files(const SimConfig& cfg, std::size_t n) {
+  if (cfg.orbits_files.size() != n)
+    throw InputError("orbits = \"" + cfg.orbits + "\": key 'orbits_files' holds " +
+                     std::to_string(cfg.orbits_files.size()) + " file(s); allowed: " +
+                     (n == 0 ? std::string("none (the files belong to orbits = \"oem\" or \"lisa-orbits\")")
+                             : std::to_string(n)));
+}
+
+std::string read_file_bytes(const std::string& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(what + " not found or unreadable: '" + path + "' (key 'orbits_files')");
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
 }
 
 }  // namespace
@@ -60,11 +82,21 @@ std::filesystem::path esa_orbits_dir(const SimConfig& cfg) {
 orbits::OrbitsConfig orbits_config(const SimConfig& cfg) {
   orbits::OrbitsConfig o;
   if (cfg.orbits == "keplerian" || cfg.orbits == "static") {
+    require_files(cfg, 0);
     o.kind = cfg.orbits;
-  } else {
+  } else if (cfg.orbits == "esa-trailing") {
+    require_files(cfg, 0);
     o.kind = "oem";
     const std::filesystem::path dir = esa_orbits_dir(cfg);
     for (int i = 0; i < 3; ++i) o.oem_paths[static_cast<std::size_t>(i)] = (dir / esa_files[i]).string();
+  } else if (cfg.orbits == "oem") {
+    require_files(cfg, 3);
+    o.kind = "oem";
+    for (std::size_t i = 0; i < 3; ++i) o.oem_paths[i] = cfg.orbits_files[i];
+  } else {
+    require_files(cfg, 1);
+    o.kind = "lisa-orbits-file";
+    o.path = cfg.orbits_files[0];
   }
   return o;
 }
@@ -81,6 +113,12 @@ ResolvedInputs resolve_inputs(const SimConfig& cfg) {
 
   const orbits::OrbitsConfig o = orbits_config(cfg);
   in.identity["orbits"] = orbit_model(o);
+  if (o.kind == "lisa-orbits-file") {
+    std::string bytes = read_file_bytes(o.path, "LISA Orbits file");
+    orbits::LisaOrbitsFile(io::File::open_image(bytes, o.path), o.epoch);
+    in.identity["orbits.file"] = bytes;
+    in.content["orbits.file"] = std::move(bytes);
+  }
   if (o.kind == "oem") {
     for (std::size_t i = 0; i < 3; ++i) {
       std::string bytes = orbits::read_oem_text(o.oem_paths[i]);
@@ -103,12 +141,18 @@ control::DfacsConfig dfacs_of(const ResolvedInputs& in) {
 std::unique_ptr<orbits::Orbits> orbits_of(const SimConfig& cfg, const ResolvedInputs& in, double t0,
                                           double t1) {
   orbits::OrbitsConfig o;
-  o.kind = cfg.orbits == "esa-trailing" ? "oem" : cfg.orbits;
+  o.kind = cfg.orbits == "esa-trailing" || cfg.orbits == "oem" ? "oem"
+           : cfg.orbits == "lisa-orbits"                       ? "lisa-orbits-file"
+                                                               : cfg.orbits;
   if (o.kind == "oem") {
     for (std::size_t i = 0; i < 3; ++i) {
-      o.oem_paths[i] = esa_files[i];
+      o.oem_paths[i] = cfg.orbits == "oem" ? cfg.orbits_files.at(i) : esa_files[i];
       o.oem_texts[i] = in.content.at(sc_names[i]);
     }
+  }
+  if (o.kind == "lisa-orbits-file") {
+    o.path = cfg.orbits_files.at(0);
+    o.file_image = in.content.at("orbits.file");
   }
   if (in.identity.at("orbits") != orbit_model(o))
     throw InputError("orbits: the resolved orbit inputs are for '" + in.identity.at("orbits") +

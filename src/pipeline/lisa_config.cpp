@@ -32,6 +32,7 @@ SimConfig sim_config(const Scenario& s) {
   c.test_mass = flag(s, "noise.test_mass");
   c.orbits = str(s, "orbits");
   c.orbits_dir = str(s, "orbits_dir");
+  c.orbits_files = std::get<std::vector<std::string>>(at(s, "orbits_files"));
   c.orbit_step = num(s, "orbit_step");
   c.params = str(s, "params");
   c.tm_coupling = flag(s, "dynamics.tm_coupling");

@@ -28,6 +28,7 @@ struct SimConfig {
   bool dfacs_noise = true, laser = true, oms = true, backlink = true, test_mass = true;
   std::string orbits = "keplerian";
   std::filesystem::path orbits_dir;
+  std::vector<std::string> orbits_files;  // orbits = "oem" (three) or "lisa-orbits" (one)
   double orbit_step = 600.0;
   std::filesystem::path params;  // empty: default_parameter_path()
   bool tm_coupling = true;       // sets params [test_mass] coupling (Results: Exp. 2 cross-coupling)

@@ -76,8 +76,13 @@ std::vector<KeySpec> make_keys() {
       boolean("noise.oms", sim, true, "optical metrology noise of ISI, RFI and TMI"),
       boolean("noise.backlink", sim, true, "fibre backlink noise"),
       boolean("noise.test_mass", sim, true, "test-mass acceleration noise"),
-      choice("orbits", sim, {"keplerian", "esa-trailing", "static"}, "keplerian",
-             "orbits: analytic Keplerian, the ESA trailing OEM files the paper used, or a rigid triangle"),
+      choice("orbits", sim, {"keplerian", "esa-trailing", "static", "oem", "lisa-orbits"}, "keplerian",
+             "orbits: analytic Keplerian, the ESA trailing OEM files the paper used, a rigid triangle, three "
+             "OEM files or a LISA Orbits file (orbits = { oem = [P1, P2, P3] } or { lisa_orbits = \"P\" })"),
+      other("orbits_files", Kind::string_list, Axis::simulation, std::string(), -inf, {},
+            "the files of orbits = \"oem\" (spacecraft 1, 2, 3) or \"lisa-orbits\" (one HDF5 file); a "
+            "location: the files' content enters the keys, not the paths",
+            std::vector<std::string>{}),
       other(
           "orbits_dir", Kind::string, Axis::simulation, std::string(), -inf, {},
           "folder of the ESA trailing OEM files (\"\": $TTLSIM_ORBITS_DIR, else the shipped "
@@ -133,7 +138,8 @@ std::vector<KeySpec> make_keys() {
       number("spectra.navg", ana, "", 1, 1000, 5.0, "Welch N_avg of stored spectra (Nuttall4)"),
   };
   for (KeySpec& key : k) {
-    if (key.path == "orbits_dir" || key.path == "params") key.role = Role::location;
+    // Where the parameters and orbits come from: their resolved content enters the keys instead.
+    if (key.path == "params" || key.path.starts_with("orbits")) key.role = Role::location;
     if (key.path == "orbit_step") key.role = Role::numerics;
     key.truth = key.path == "ttl.mode" || key.path == "ttl.level";
   }

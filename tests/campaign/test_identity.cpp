@@ -9,8 +9,12 @@
 
 #include "campaign/campaign_spec.hpp"
 #include "campaign/plan.hpp"
+#include "core/indexing.hpp"
 #include "core/parameters.hpp"
 #include "core/toml_canonical.hpp"
+#include "orbits/keplerian_orbits.hpp"
+#include "orbits/lisa_orbits_file.hpp"
+#include "pipeline/inputs.hpp"
 #include "support/shared_data.hpp"
 
 using namespace ttlsim;
@@ -141,4 +145,42 @@ TEST(TaskIdentity, WorkersPlanWithWhatRankZeroRead) {
                           nullptr, &given);
   for (std::size_t t = 0; t < a.tasks.size(); ++t) EXPECT_EQ(a.tasks[t].task_key, b.tasks[t].task_key);
   EXPECT_EQ(*a.sim_spec(a.units[0], 1).inputs, *b.sim_spec(b.units[0], 1).inputs);
+}
+
+TEST(TaskIdentity, OrbitsAreSpeltOneWayAndEnterByContent) {
+  TTLSIM_REQUIRE_SHARED(esa, "data/orbits/esa-crema-2p0-trailing");
+  const std::string files =
+      "[" + quoted(esa / "trajectory_out_mida-20deg_cw_sg-2nmss_may_launch_lisa1.oem") + ", " +
+      quoted(esa / "trajectory_out_mida-20deg_cw_sg-2nmss_may_launch_lisa2.oem") + ", " +
+      quoted(esa / "trajectory_out_mida-20deg_cw_sg-2nmss_may_launch_lisa3.oem") + "]";
+  // The shipped ESA set named by its files is the same input, so the same tasks.
+  const auto named = plan_of("orbits = { oem = " + files + " }\n");
+  const auto esa_set = plan_of("orbits = \"esa-trailing\"\n");
+  for (std::size_t t = 0; t < named.tasks.size(); ++t)
+    EXPECT_EQ(named.tasks[t].task_key, esa_set.tasks[t].task_key);
+
+  // A LISA Orbits file (written here from the Keplerian model), read at plan time and keyed by its
+  // bytes: a copy elsewhere is the same input, and it is not the Keplerian model itself.
+  const fs::path dir = scratch("lisa_orbits");
+  const orbits::KeplerianOrbits kepler;
+  orbits::write_lisa_orbits_file(kepler, (dir / "a.h5").string(), TimeGrid{0.0, 100.0, 200});
+  fs::copy_file(dir / "a.h5", dir / "b.h5");
+  const auto a = plan_of("orbits = { lisa_orbits = " + quoted(dir / "a.h5") + " }\n");
+  const auto b = plan_of("orbits = { lisa_orbits = " + quoted(dir / "b.h5") + " }\n");
+  const auto k = plan_of("orbits = \"keplerian\"\n");
+  EXPECT_EQ(a.tasks[0].task_key, b.tasks[0].task_key);
+  EXPECT_FALSE(a.tasks[0].noise_key == k.tasks[0].noise_key);
+  EXPECT_NE(a.simulations[0].find("inputs.orbits.file.sha256="), std::string::npos);
+  // What simulate() reads: the file's bytes, opened from memory, covering the run.
+  const auto spec = a.sim_spec(a.units[0], 1);
+  const auto o = pipeline::orbits_of(pipeline::sim_config(spec.values), *spec.inputs, 0.0, 4000.0);
+  EXPECT_NEAR(o->ltt(Mosa::m12, 1000.0), kepler.ltt(Mosa::m12, 1000.0), 1e-9);
+
+  // Files that do not fit the kind are refused at plan time, naming the key.
+  try {
+    plan_of("orbits = { oem = [" + quoted(dir / "a.h5") + "] }\n");
+    ADD_FAILURE() << "one OEM file was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("orbits_files"), std::string::npos) << e.what();
+  }
 }
