@@ -21,11 +21,15 @@
 #   - SLURM sends USR1 to this batch shell S seconds (up to S+60) before the time limit. The shell
 #     forwards it to the launcher, which forwards it to every rank: the runner drains (no new tasks,
 #     running ones finish, results file closed valid) and exits 3 if tasks are left.
+#   - The runner also exits 3 when tasks failed for an environment reason (memory, I/O, time
+#     budget): the next job's --resume reruns them.
 #   - Exit 3 and fewer than max-chain jobs so far: the next job is queued with
 #     --dependency=afterany:<this job> and runs the campaign with --resume. The journal beside the
 #     results file records every finished task, so no task runs twice and none is lost.
 #   - Killed at the time limit (a task outlasted the drain lead: raise --drain-seconds): the
 #     runner stops at once on TERM and the job chains the same way, within KillWait.
+#   - Exit 4: every task ran, some failed deterministically (same inputs, same failure): no new
+#     job; `ttlsim campaign status` lists them, `--resume --retry-failed` reruns them.
 #   - Exit 0: complete. Any other exit (bad input 2, failure 1, scancel, preemption): no new job;
 #     `ttlsim slurm submit ... --resume` continues by hand after the cause is fixed.
 #
@@ -79,8 +83,9 @@ wait "$runner"  # bash keeps the status of an ended background job: this is the 
 rc=$?
 trap - USR1 TERM
 
-# Stopped at the time limit: incomplete and resumable (unless it ended on its own, complete or on bad input).
-if [ "$timed_out" = 1 ] && [ "$rc" -ne 0 ] && [ "$rc" -ne 2 ]; then rc=3; fi
+# Stopped at the time limit: incomplete and resumable (unless it ended on its own: complete, bad
+# input, or finished with deterministic failures).
+if [ "$timed_out" = 1 ] && [ "$rc" -ne 0 ] && [ "$rc" -ne 2 ] && [ "$rc" -ne 4 ]; then rc=3; fi
 
 case "$rc" in
   0)
@@ -113,6 +118,12 @@ case "$rc" in
     [ "$timed_out" = 1 ] && how="stopped at the time limit with tasks left"
     log "$how: queued job $next (chain $((CHAIN + 1))/${MAX_CHAIN}) to resume"
     exit 0
+    ;;
+  4)
+    log "campaign finished, but tasks failed deterministically (their inputs fail the same way again):" \
+      "not chaining; see: ttlsim campaign status $OUT; after fixing the cause, rerun them with:" \
+      "ttlsim campaign run $SPEC --out $OUT --resume --retry-failed"
+    exit 4
     ;;
   *)
     log "runner ended with exit code $rc: not chaining (2 = bad input, 1 = failure, >128 = killed by a signal);" \

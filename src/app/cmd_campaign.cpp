@@ -116,10 +116,15 @@ void register_campaign(CLI::App& app) {
   run_cmd->add_option("SPEC", run_opt.spec_path, "Campaign spec (TOML)")->required();
   run_cmd->add_option("--out", run_opt.out, "Results file (HDF5); journal, lock and logs go beside it")
       ->required();
-  run_cmd->add_flag("--resume", run_opt.resume,
-                    "Continue (or extend by seeds/grid points) the campaign in --out");
+  auto* resume_flag = run_cmd->add_flag("--resume", run_opt.resume,
+                                        "Continue (or extend by seeds/grid points) the campaign in --out; "
+                                        "reruns tasks that failed for an environment reason");
   run_cmd->add_flag("--force-new-version", run_opt.force_new_version,
                     "With --resume: accept a changed spec or code version (recorded in the file's history)");
+  run_cmd
+      ->add_flag("--retry-failed", run_opt.retry_failed,
+                 "With --resume: rerun every failed task, deterministic failures included")
+      ->needs(resume_flag);
   run_cmd->callback([] { campaign::run_campaign_process(run_opt); });
 
   auto* status =

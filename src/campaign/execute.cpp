@@ -3,10 +3,13 @@
 #include <cmath>
 #include <exception>
 #include <memory>
+#include <new>
+#include <system_error>
 
 #include "campaign/bulk_store.hpp"
 #include "campaign/provenance.hpp"
 #include "core/stopwatch.hpp"
+#include "pipeline/task_spec.hpp"
 
 namespace ttlsim::campaign {
 
@@ -16,6 +19,23 @@ bool all_finite(const std::array<double, N>& xs) {
   for (double x : xs)
     if (!std::isfinite(x)) return false;
   return true;
+}
+
+// The class of the exception being handled (call inside a catch block).
+FailureClass current_failure_class() {
+  try {
+    throw;
+  } catch (const pipeline::BudgetExceeded&) {
+    return FailureClass::environment;
+  } catch (const EnvironmentError&) {
+    return FailureClass::environment;
+  } catch (const std::bad_alloc&) {
+    return FailureClass::environment;
+  } catch (const std::system_error&) {  // also std::filesystem::filesystem_error, std::ios_base::failure
+    return FailureClass::environment;
+  } catch (...) {
+    return FailureClass::deterministic;
+  }
 }
 }  // namespace
 
@@ -45,6 +65,7 @@ std::vector<TaskRecord> execute_unit(const Plan& plan, const WorkUnit& unit,
 
   std::unique_ptr<Simulation> sim;
   std::string sim_error;
+  FailureClass sim_failure = FailureClass::none;
   int sim_attempts = 0;
   double t_sim = 0;
   for (int attempt = 1; attempt <= 1 + options.retries && !sim; ++attempt) {
@@ -54,6 +75,7 @@ std::vector<TaskRecord> execute_unit(const Plan& plan, const WorkUnit& unit,
       sim = pipeline.simulate(plan.sim_spec(unit, attempt), pipeline::Deadline(options.time_budget));
     } catch (const std::exception& e) {
       sim_error = std::string("simulate: ") + e.what();
+      sim_failure = current_failure_class();
     }
     t_sim = seconds_since(t0);
   }
@@ -65,6 +87,7 @@ std::vector<TaskRecord> execute_unit(const Plan& plan, const WorkUnit& unit,
     if (!sim) {
       r.status = TaskStatus::failed;
       r.error = sim_error;
+      r.failure = sim_failure;
       r.attempts = sim_attempts;
       out.push_back(std::move(r));
       continue;
@@ -81,7 +104,12 @@ std::vector<TaskRecord> execute_unit(const Plan& plan, const WorkUnit& unit,
         // Bulk arrays go to the task's own file before the task is reported, never into the record.
         r.bulk_file.clear();
         if ((spec.want_spectra || spec.want_timeseries) && !options.results_path.empty()) {
-          write_bulk_file(options.results_path, r.task_key, result, spec.want_spectra, spec.want_timeseries);
+          try {
+            write_bulk_file(options.results_path, r.task_key, result, spec.want_spectra,
+                            spec.want_timeseries);
+          } catch (const std::exception& e) {
+            throw EnvironmentError(std::string("bulk file write failed: ") + e.what());
+          }
           r.bulk_file = bulk_file_name(options.results_path, r.task_key);
         }
         if (!options.keep_bulk) {
@@ -91,9 +119,11 @@ std::vector<TaskRecord> execute_unit(const Plan& plan, const WorkUnit& unit,
         r.result = std::move(result);
         r.status = TaskStatus::done;
         r.error.clear();
+        r.failure = FailureClass::none;
       } catch (const std::exception& e) {
         r.status = TaskStatus::failed;
         r.error = std::string("analyse: ") + e.what();
+        r.failure = current_failure_class();
         r.bulk_file.clear();
         r.result = pipeline::TaskResult{};
       }

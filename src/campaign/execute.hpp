@@ -1,7 +1,8 @@
 #pragma once
 // Running one work unit on one rank: simulate once (with retries), then analyse each of its
 // tasks (with retries). Any exception, non-finite required result or exceeded time budget makes
-// the task (or, for simulate, every task of the unit) a failed record carrying the message; the
+// the task (or, for simulate, every task of the unit) a failed record carrying the message and its
+// FailureClass (campaign/record.hpp); a failed bulk-file write is an environment failure. The
 // campaign goes on.
 #include <cstddef>
 #include <string>

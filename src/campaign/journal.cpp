@@ -29,21 +29,53 @@ Journal::~Journal() {
 
 void Journal::append(const nlohmann::json& entry, bool sync) { append_all({entry}, sync); }
 
+namespace {
+std::string write_failure(const std::string& path, const char* what, int err) {
+  std::string msg = path + ": journal " + what + " failed: " + std::strerror(err);
+  if (err == ENOSPC || err == EDQUOT || err == EFBIG)
+    msg +=
+        " (the disk is full or a quota or file-size limit was reached: free space or raise the limit, "
+        "then rerun with --resume; finished tasks are kept)";
+  return msg;
+}
+}  // namespace
+
 void Journal::append_all(const std::vector<nlohmann::json>& entries, bool sync) {
   std::string text;
   for (const auto& e : entries) text += e.dump() + "\n";
+  const off_t start = ::lseek(fd_, 0, SEEK_END);
   const char* p = text.data();
   std::size_t left = text.size();
   while (left > 0) {
     const ssize_t n = ::write(fd_, p, left);
     if (n < 0) {
       if (errno == EINTR) continue;
-      throw Error(path_ + ": journal write failed: " + std::strerror(errno));
+      const int err = errno;
+      // Best effort: a partial line left behind is cut off by the next run (repair_journal_tail).
+      if (start >= 0 && ::ftruncate(fd_, start) != 0)
+        spdlog::warn("{}: could not cut off a partial line", path_);
+      throw Error(write_failure(path_, "write", err));
     }
     p += n;
     left -= static_cast<std::size_t>(n);
   }
-  if (sync && ::fsync(fd_) != 0) throw Error(path_ + ": journal fsync failed: " + std::strerror(errno));
+  if (sync && ::fsync(fd_) != 0) throw Error(write_failure(path_, "fsync", errno));
+}
+
+std::uintmax_t repair_journal_tail(const std::string& path, const JournalContent& content) {
+  if (!content.exists || content.size <= content.valid_bytes) return 0;
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+  const bool ok =
+      fd >= 0 && ::ftruncate(fd, static_cast<off_t>(content.valid_bytes)) == 0 && ::fsync(fd) == 0;
+  const int err = errno;
+  if (fd >= 0) ::close(fd);
+  if (!ok) throw Error(write_failure(path, "repair", err));
+  const std::uintmax_t cut = content.size - content.valid_bytes;
+  spdlog::warn(
+      "{}: cut off a torn last record ({} bytes; the process writing it died or the disk filled); "
+      "its task, if any, is run again",
+      path, cut);
+  return cut;
 }
 
 JournalContent read_journal(const std::string& path) {
@@ -57,6 +89,7 @@ JournalContent read_journal(const std::string& path) {
   in.clear();
   in.seekg(0, std::ios::end);
   const auto size = static_cast<long long>(in.tellg());
+  c.size = static_cast<std::uintmax_t>(size);
   bool last_complete = true;
   if (size > 0) {
     in.seekg(size - 1);
@@ -72,6 +105,7 @@ JournalContent read_journal(const std::string& path) {
       if (last) break;
       throw Error(path + ":" + std::to_string(i + 1) + ": damaged journal line");
     }
+    c.valid_bytes += lines[i].size() + 1;
     const std::string type = j.value("type", "");
     if (type == "run") {
       c.runs.push_back(j);

@@ -28,6 +28,14 @@ void get_nums(const nlohmann::json& j, std::array<double, N>& xs) {
 
 }  // namespace
 
+std::string class_name(FailureClass c) {
+  return c == FailureClass::deterministic ? "deterministic"
+         : c == FailureClass::environment ? "environment"
+                                          : "";
+}
+
+bool retryable(FailureClass c) { return c != FailureClass::deterministic; }
+
 nlohmann::json to_json(const TaskRecord& r) {
   nlohmann::json j;
   j["type"] = "task";
@@ -35,6 +43,7 @@ nlohmann::json to_json(const TaskRecord& r) {
   j["id"] = r.task_id;
   j["status"] = static_cast<std::int64_t>(r.status);
   j["error"] = r.error;
+  if (r.failure != FailureClass::none) j["class"] = class_name(r.failure);
   j["attempts"] = r.attempts;
   j["run"] = r.run;
   j["worker"] = r.worker;
@@ -74,6 +83,11 @@ TaskRecord record_from_json(const nlohmann::json& j) {
   r.task_id = j.at("id").get<std::uint64_t>();
   r.status = static_cast<TaskStatus>(j.at("status").get<std::int64_t>());
   r.error = j.at("error").get<std::string>();
+  // Records of builds before the failure classes have none: a failed one counts as environment.
+  if (r.status == TaskStatus::failed) {
+    const std::string c = j.value("class", "environment");
+    r.failure = c == "deterministic" ? FailureClass::deterministic : FailureClass::environment;
+  }
   r.attempts = j.at("attempts").get<int>();
   r.run = j.at("run").get<int>();
   r.worker = j.at("worker").get<int>();

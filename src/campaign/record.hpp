@@ -13,12 +13,22 @@ namespace ttlsim::campaign {
 
 enum class TaskStatus : std::int64_t { pending = 0, done = 1, failed = 2 };
 
+// Why a task failed. deterministic: the input or the numerics (InputError, NumericalError, any
+// other error of the pipeline); the same inputs fail again, so only --retry-failed reruns it.
+// environment: a resource (std::bad_alloc, std::system_error and other I/O failures, a failed
+// bulk-file write, an expired time budget); --resume reruns it.
+enum class FailureClass { none, deterministic, environment };
+std::string class_name(FailureClass c);
+// A failed record is retried by --resume unless it is deterministic.
+bool retryable(FailureClass c);
+
 struct TaskRecord {
   std::string task_key;       // hex
   std::uint64_t task_id = 0;  // row in the run that produced it (informative: rows are matched by key)
   TaskStatus status = TaskStatus::pending;
   std::string error;
-  int attempts = 0;  // within the run that produced the record (retries)
+  FailureClass failure = FailureClass::none;  // of a failed record; none otherwise
+  int attempts = 0;                           // within the run that produced the record (retries)
   int run = 0;
   int worker = 0;
   std::string host;

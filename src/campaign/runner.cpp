@@ -36,15 +36,36 @@ using Clock = std::chrono::steady_clock;
 volatile std::sig_atomic_t g_drain = 0;
 extern "C" void on_sigusr1(int) { g_drain = 1; }
 
+// SIGTERM, SIGINT, SIGHUP: stop at once (every reported task is already in the journal). Rank 0
+// says so in one line; then the signal's default action ends the process (exit status 128+n).
+volatile std::sig_atomic_t g_rank0 = 1;
+extern "C" void on_stop_signal(int sig) {
+  if (g_rank0) {
+    static const char msg[] =
+        "ttlsim: stopped by a signal; finished tasks are in the journal, --resume continues\n";
+    [[maybe_unused]] const auto n = ::write(STDERR_FILENO, msg, sizeof msg - 1);
+  }
+  std::raise(sig);  // SA_RESETHAND restored the default action
+}
+
 enum Tag : int { tag_ready = 1, tag_work = 2, tag_result = 3, tag_stop = 4 };
 constexpr auto poll_sleep = std::chrono::milliseconds(1);
 
-void install_drain_handler() {
+void install_signal_handlers(int rank) {
+  g_rank0 = rank == 0;
   struct sigaction sa {};
   sa.sa_handler = on_sigusr1;
   sigemptyset(&sa.sa_mask);
   sa.sa_flags = SA_RESTART;
   sigaction(SIGUSR1, &sa, nullptr);
+  struct sigaction stop {};
+  stop.sa_handler = on_stop_signal;
+  sigemptyset(&stop.sa_mask);
+  stop.sa_flags = SA_RESETHAND | SA_NODEFER;
+  for (int sig : {SIGTERM, SIGINT, SIGHUP}) sigaction(sig, &stop, nullptr);
+  // A file-size limit (ulimit -f) makes write() fail with EFBIG, reported with the file's name,
+  // instead of killing the process without a word.
+  std::signal(SIGXFSZ, SIG_IGN);
 }
 
 // Rank 0's verdict, broadcast so every rank stops together on bad input.
@@ -228,17 +249,40 @@ void note_dispatch(JournalContent& jc, Journal& journal, const nlohmann::json& e
   for (const auto& k : entry.at("keys")) ++jc.dispatches[k.get<std::string>()];
 }
 
-// Work left: per unit, the task ids without a record, in scheduling order.
+// A task this run computes: no record, or a failed one that is retryable (all with --retry-failed).
+bool to_run(const JournalContent& jc, const std::string& key, bool retry_failed) {
+  const auto it = jc.tasks.find(key);
+  if (it == jc.tasks.end()) return true;
+  const TaskRecord& r = it->second;
+  return r.status == TaskStatus::failed && (retry_failed || retryable(r.failure));
+}
+
+// Work left: per unit, the task ids to run, in scheduling order.
 std::deque<std::pair<std::size_t, std::vector<std::size_t>>> pending_units(const Plan& plan,
-                                                                           const JournalContent& jc) {
+                                                                           const JournalContent& jc,
+                                                                           bool retry_failed) {
   std::deque<std::pair<std::size_t, std::vector<std::size_t>>> q;
   for (std::size_t u : plan.schedule_order()) {
     std::vector<std::size_t> ids;
     for (std::size_t id : plan.units[u].tasks)
-      if (!jc.tasks.contains(plan.tasks[id].task_key.hex())) ids.push_back(id);
+      if (to_run(jc, plan.tasks[id].task_key.hex(), retry_failed)) ids.push_back(id);
     if (!ids.empty()) q.emplace_back(u, std::move(ids));
   }
   return q;
+}
+
+// Failed tasks of the plan whose failure --resume retries (environment) and the others.
+struct FailureCounts {
+  std::size_t retryable = 0, deterministic = 0;
+};
+FailureCounts failure_counts(const Plan& plan, const JournalContent& jc) {
+  FailureCounts f;
+  for (const auto& t : plan.tasks) {
+    const auto it = jc.tasks.find(t.task_key.hex());
+    if (it != jc.tasks.end() && it->second.status == TaskStatus::failed)
+      ++(retryable(it->second.failure) ? f.retryable : f.deterministic);
+  }
+  return f;
 }
 
 // CPU seconds (user + system) this process has used: shows that rank 0's polling is cheap.
@@ -280,7 +324,7 @@ void run_campaign(const RunOptions& opt) {
   int rank = 0, size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
-  install_drain_handler();
+  install_signal_handlers(rank);
 
   // Rank 0 reads and validates the spec and the output; the others follow its verdict quietly.
   std::string text;
@@ -315,6 +359,7 @@ void run_campaign(const RunOptions& opt) {
       lock = std::make_unique<ResultsLock>(opt.out);
       // Re-read under the lock: a run that held it until now may have added records.
       pf.journal = read_journal(journal_path(opt.out));
+      repair_journal_tail(journal_path(opt.out), pf.journal);
       fs::create_directories(log_dir(opt.out));
       journal = std::make_unique<Journal>(journal_path(opt.out));
     } catch (...) {
@@ -354,15 +399,20 @@ void run_campaign(const RunOptions& opt) {
                                    {"mode", pf.mode},
                                    {"spec_sha256", sha256(spec->text).hex()}});
 
-  auto queue = pending_units(*plan, jc);
+  auto queue = pending_units(*plan, jc, opt.retry_failed);
   Counters c;
   c.total = plan->tasks.size();
   const Progress before = progress_of(*plan, jc);
+  std::size_t to_compute = 0;
+  for (const auto& [u, ids] : queue) to_compute += ids.size();
   c.done = before.done;
-  c.failed = before.failed;
-  log->info("campaign '{}' run {} ({}): {} tasks, {} already recorded, {} work units to run on {} worker(s)",
-            spec->name, pf.run, pf.mode, c.total, before.done + before.failed, queue.size(),
-            size == 1 ? 1 : size - 1);
+  c.failed = before.failed - (to_compute - before.pending);  // failures rerun now count again
+  log->info(
+      "campaign '{}' run {} ({}): {} tasks, {} kept from earlier runs, {} to compute ({} failed before) in "
+      "{} "
+      "work units on {} worker(s)",
+      spec->name, pf.run, pf.mode, c.total, c.total - to_compute, to_compute, to_compute - before.pending,
+      queue.size(), size == 1 ? 1 : size - 1);
   if (spec->pipeline == "synthetic")
     log->warn("pipeline 'synthetic' is a TEST DOUBLE: its numbers are not physics");
 
@@ -463,9 +513,16 @@ void run_campaign(const RunOptions& opt) {
                   true);
   log->info("results written to {}: {} done, {} failed, {} pending", opt.out, after.done, after.failed,
             after.pending);
-  if (after.pending > 0)
-    throw IncompleteCampaign("campaign stopped with " + std::to_string(after.pending) + " of " +
-                             std::to_string(c.total) + " tasks left; rerun with --resume to complete it");
+  const FailureCounts failed = failure_counts(*plan, jc);
+  if (after.pending > 0 || failed.retryable > 0)
+    throw IncompleteCampaign("campaign stopped with " + std::to_string(after.pending) + " pending and " +
+                             std::to_string(failed.retryable) + " environment-failed of " +
+                             std::to_string(c.total) + " tasks; rerun with --resume to compute them");
+  if (failed.deterministic > 0)
+    throw TasksFailed("campaign finished with " + std::to_string(failed.deterministic) + " of " +
+                      std::to_string(c.total) +
+                      " tasks failed deterministically (their inputs fail the same way again; `campaign "
+                      "status` lists the messages; --resume --retry-failed reruns them)");
 }
 
 void run_campaign_process(const RunOptions& opt) {
@@ -475,16 +532,14 @@ void run_campaign_process(const RunOptions& opt) {
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   try {
     run_campaign(opt);
-  } catch (const InputError&) {
-    // Raised before any work, after every rank was told to stop.
-    MPI_Finalize();
-    throw;
-  } catch (const IncompleteCampaign&) {
-    MPI_Finalize();
-    throw;
   } catch (const std::exception& e) {
-    spdlog::error("{}", e.what());
-    if (size > 1) MPI_Abort(MPI_COMM_WORLD, static_cast<int>(ExitCode::failure));
+    // Bad input (before any work), an incomplete campaign and failed tasks (after the run) are
+    // raised once every rank was told to stop; anything else may leave workers waiting.
+    const auto* err = dynamic_cast<const Error*>(&e);
+    if (!err || err->exit_code() == ExitCode::failure) {
+      spdlog::error("{}", e.what());
+      if (size > 1) MPI_Abort(MPI_COMM_WORLD, static_cast<int>(ExitCode::failure));
+    }
     MPI_Finalize();
     throw;
   }

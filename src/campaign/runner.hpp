@@ -12,18 +12,29 @@ struct RunOptions {
   std::string out;
   bool resume = false;
   bool force_new_version = false;
+  bool retry_failed = false;  // with resume: rerun deterministic failures too
 };
 
-// The campaign ended with tasks left (drained by SIGUSR1): exit code 3, --resume completes it.
+// The campaign ended with tasks left (drained by SIGUSR1, or environment failures): exit code 3,
+// --resume completes it.
 class IncompleteCampaign : public Error {
  public:
   explicit IncompleteCampaign(const std::string& what) : Error(what) {}
   ExitCode exit_code() const override { return ExitCode::incomplete; }
 };
 
+// Every task is recorded, some failed deterministically: exit code 4 (--retry-failed reruns them).
+class TasksFailed : public Error {
+ public:
+  explicit TasksFailed(const std::string& what) : Error(what) {}
+  ExitCode exit_code() const override { return ExitCode::tasks_failed; }
+};
+
 // Run (or resume) a campaign. MPI must be initialised; every rank calls this. Returns normally
-// when every task is done or failed; throws IncompleteCampaign after a drain, InputError for bad
-// input (spec, output path, lock, incompatible resume) before anything is written.
+// when every task is done; throws IncompleteCampaign when tasks are pending or failed for a
+// retryable (environment) reason, TasksFailed when the others failed deterministically, InputError
+// for bad input (spec, output path, lock, incompatible resume) before anything is written.
+// SIGTERM, SIGINT and SIGHUP end the process at once, killed by that signal (exit status 128+n).
 void run_campaign(const RunOptions& options);
 
 // The whole process around run_campaign: MPI_Init (a singleton without mpirun), the run,

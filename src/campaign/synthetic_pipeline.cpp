@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <new>
 #include <thread>
 
 namespace ttlsim::campaign {
@@ -192,8 +193,8 @@ SyntheticPipeline::SyntheticPipeline() {
        -inf,
        inf,
        false,
-       {"none", "throw", "nan"},
-       "TEST: make analyse() throw or return NaN",
+       {"none", "throw", "nan", "bad_alloc"},
+       "TEST: make analyse() throw, return NaN or run out of memory (std::bad_alloc)",
        std::string("none")},
   };
 }
@@ -244,6 +245,7 @@ pipeline::TaskResult SyntheticPipeline::analyse(const Simulation& simulation,
   const std::string& fail = text(v, "synthetic.fail_analyse");
   if (fail == "throw")
     throw Error("synthetic analyse failure requested (synthetic.fail_analyse = \"throw\")");
+  if (fail == "bad_alloc") throw std::bad_alloc();
   deadline.check("synthetic analyse");
 
   pipeline::TaskResult r;

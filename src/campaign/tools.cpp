@@ -117,6 +117,7 @@ void print_status(const std::string& results_path, bool json, std::ostream& out)
   };
   std::vector<Row> rows(plan.scenarios.size());
   Row all;
+  std::size_t failed_environment = 0;
   nlohmann::json failures = nlohmann::json::array();
   for (const auto& t : plan.tasks) {
     ++rows[t.scenario].total;
@@ -129,16 +130,27 @@ void print_status(const std::string& results_path, bool json, std::ostream& out)
     } else {
       ++rows[t.scenario].failed;
       ++all.failed;
-      failures.push_back(
-          {{"task", t.id}, {"scenario", t.scenario}, {"seed", t.seed_index}, {"error", it->second.error}});
+      if (retryable(it->second.failure)) ++failed_environment;
+      failures.push_back({{"task", t.id},
+                          {"scenario", t.scenario},
+                          {"seed", t.seed_index},
+                          {"class", class_name(it->second.failure)},
+                          {"error", it->second.error}});
     }
   }
   const std::string state = running ? "running" : ended ? "stopped" : "interrupted";
   if (json) {
-    nlohmann::json j{
-        {"campaign", spec.name}, {"results", results_path}, {"state", state},
-        {"run", last.at("run")}, {"mode", last.at("mode")}, {"total", all.total},
-        {"done", all.done},      {"failed", all.failed},    {"pending", all.total - all.done - all.failed}};
+    nlohmann::json j{{"campaign", spec.name},
+                     {"results", results_path},
+                     {"state", state},
+                     {"run", last.at("run")},
+                     {"mode", last.at("mode")},
+                     {"total", all.total},
+                     {"done", all.done},
+                     {"failed", all.failed},
+                     {"pending", all.total - all.done - all.failed},
+                     {"failed_environment", failed_environment},
+                     {"failed_deterministic", all.failed - failed_environment}};
     nlohmann::json sc = nlohmann::json::array();
     for (std::size_t s = 0; s < rows.size(); ++s) {
       nlohmann::json k = nlohmann::json::object();
@@ -156,18 +168,22 @@ void print_status(const std::string& results_path, bool json, std::ostream& out)
   }
   out << "campaign '" << spec.name << "' (" << results_path << "): " << state << ", run "
       << last.at("run").get<int>() << " (" << last.at("mode").get<std::string>() << ")\n";
-  out << "total: done " << all.done << "/" << all.total << ", failed " << all.failed << ", pending "
-      << all.total - all.done - all.failed << "\n";
+  out << "total: done " << all.done << "/" << all.total << ", failed " << all.failed;
+  if (all.failed > 0)
+    out << " (" << failed_environment << " environment, " << all.failed - failed_environment
+        << " deterministic)";
+  out << ", pending " << all.total - all.done - all.failed << "\n";
   for (std::size_t s = 0; s < rows.size(); ++s) {
     out << "scenario " << s << ": done " << rows[s].done << "/" << rows[s].total << ", failed "
         << rows[s].failed;
     for (const auto& key : keys) out << "  " << key << "=" << canon[s].at(key);
     out << "\n";
   }
-  if (!failures.empty()) out << "failures:\n";
+  if (!failures.empty())
+    out << "failures (--resume reruns the environment ones, --resume --retry-failed all):\n";
   for (const auto& f : failures)
-    out << "  task " << f["task"] << " (scenario " << f["scenario"] << ", seed " << f["seed"]
-        << "): " << f["error"].get<std::string>() << "\n";
+    out << "  task " << f["task"] << " (scenario " << f["scenario"] << ", seed " << f["seed"] << ", "
+        << f["class"].get<std::string>() << "): " << f["error"].get<std::string>() << "\n";
 }
 
 void export_csv(const std::string& results_path, std::ostream& out) {

@@ -8,9 +8,10 @@ namespace ttlsim {
 
 enum class ExitCode : int {
   ok = 0,
-  failure = 1,     // an internal or numerical failure
-  bad_input = 2,   // a config, file or argument is invalid
-  incomplete = 3,  // a campaign stopped with work left; --resume completes it
+  failure = 1,       // an internal or numerical failure
+  bad_input = 2,     // a config, file or argument is invalid
+  incomplete = 3,    // a campaign stopped with work left (drained, or retryable failures); --resume
+  tasks_failed = 4,  // a campaign finished with deterministic task failures; a rerun gives the same
 };
 
 // Base of all ttlsim errors.
@@ -31,6 +32,12 @@ class InputError : public Error {
 class NumericalError : public Error {
  public:
   explicit NumericalError(const std::string& what) : Error(what) {}
+};
+
+// The environment failed, not the input: a write, the memory, a file system. Retrying may succeed.
+class EnvironmentError : public Error {
+ public:
+  explicit EnvironmentError(const std::string& what) : Error(what) {}
 };
 
 }  // namespace ttlsim

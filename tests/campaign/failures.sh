@@ -1,7 +1,8 @@
 #!/bin/bash
 # Failure isolation: a simulation that throws or diverges fails all its tasks with the message, an
 # analysis that produces NaN fails only that task, an exceeded time budget fails the task, a
-# first-attempt failure is retried; every other task completes and the campaign exits 0.
+# first-attempt failure is retried; every other task completes. The budget failures are
+# environment failures, so the campaign ends incomplete (exit 3).
 source "$(dirname "$0")/common.sh"
 cat > spec.toml <<'TOML'
 [campaign]
@@ -31,7 +32,11 @@ synthetic.sleep = 1.0
 key = "ttl.level"
 values = [0.0, 0.01]
 TOML
+set +e
 mpi 3 campaign run spec.toml --out r.h5 2> run.log
+rc=$?
+set -e
+[ "$rc" -eq 3 ] || { tail run.log; fail "exit $rc, expected 3 (time-budget failures are retried by --resume)"; }
 "$TTLSIM" validate r.h5
 "$TTLSIM" campaign status r.h5 > status.txt
 cat status.txt
