@@ -1,4 +1,4 @@
-"""Reader of ttlsim campaign results files (results-schema/README.md, schema v1).
+"""Reader of ttlsim campaign results files (results-schema/README.md, schema v1 and v2).
 
 Figures and the reproduction report read result files only through this module:
 
@@ -59,8 +59,9 @@ class Results:
         a = self.f.attrs
         if _dec(a.get("schema", b"")) != "ttlsim-campaign-results":
             raise ValueError(f"{self.path}: not a ttlsim campaign results file (root attribute 'schema')")
-        if int(a["schema_version"]) != 1:
-            raise ValueError(f"{self.path}: schema_version {int(a['schema_version'])}, this reader knows 1")
+        # Version 2 adds the integrity seal and tasks/failure_class; nothing read here changed.
+        if int(a["schema_version"]) not in (1, 2):
+            raise ValueError(f"{self.path}: schema_version {int(a['schema_version'])}, this reader knows 1 and 2")
         self.campaign = _dec(a["campaign_name"])
         self.n_seeds = int(a["n_seeds"])
         self.estimators = [e for e in _dec(a["estimators"]).split(",") if e]

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "app/commands.hpp"
 #include "app/slurm_jobs.hpp"
@@ -145,13 +146,15 @@ void register_campaign(CLI::App& app) {
   exp->add_flag("--csv", export_csv, "CSV format (one row per task and estimator)")->required();
   exp->add_option("-o,--output", export_out, "Output file (default: stdout)");
   exp->callback([] {
+    // Complete before anything is written: a damaged results file leaves no partial output.
+    std::ostringstream csv;
+    campaign::export_csv(export_file, csv);
     if (export_out.empty()) {
-      campaign::export_csv(export_file, std::cout);
+      std::cout << csv.str();
       return;
     }
     std::ofstream out(export_out);
-    if (!out) throw InputError(export_out + ": cannot write");
-    campaign::export_csv(export_file, out);
+    if (!(out << csv.str())) throw InputError(export_out + ": cannot write");
   });
 
   auto* replay =

@@ -1,5 +1,5 @@
-// `ttlsim validate FILE`: check a results file against the machine-readable schema
-// (results-schema/v1.json): every dataset present with its shape, dtype and units.
+// `ttlsim validate FILE`: check a results file's integrity seal, then the machine-readable schema
+// (results-schema/v2.json): every dataset present with its shape, dtype, units and valid values.
 #include <iostream>
 
 #include "app/commands.hpp"
@@ -13,14 +13,16 @@ void register_validate(CLI::App& app) {
   static std::string file;
   cmd->add_option("FILE", file, "Results file (HDF5)")->required();
   cmd->callback([] {
-    const auto problems = campaign::validate_results(file);
+    std::string summary;
+    const auto problems = campaign::validate_results(file, &summary);
     if (problems.empty()) {
-      std::cout << file << ": valid (ttlsim-campaign-results schema v1)\n";
+      std::cout << file << ": valid (" << summary << ")\n";
       return;
     }
+    if (problems.size() == 1) throw InputError(problems.front());
     for (const auto& p : problems) std::cerr << p << "\n";
     throw InputError(file + ": " + std::to_string(problems.size()) +
-                     " schema problem(s); the first: " + problems.front());
+                     " problems; the first: " + problems.front());
   });
 }
 

@@ -9,6 +9,7 @@
 
 #include "campaign/bulk_store.hpp"
 #include "campaign/provenance.hpp"
+#include "campaign/results_seal.hpp"
 #include "campaign/sha256.hpp"
 #include "core/error.hpp"
 #include "io/hdf5_file.hpp"
@@ -83,8 +84,12 @@ void write_results_file(const std::string& path, const CampaignSpec& spec, const
   int mpi_on = 0;
   MPI_Initialized(&mpi_on);
   MPI_Comm self = MPI_COMM_SELF;
+  // Room for the seal: 21 per-task and 5 per-scenario or simulation datasets, 17 more per estimator.
+  std::size_t longest = 0;
+  for (const auto& e : plan.estimators) longest = std::max(longest, e.size());
+  const std::size_t user_block = seal_size(26 + 17 * plan.estimators.size(), 48 + longest);
   {
-    io::File f = io::File::create(tmp, io::Mode::truncate, mpi_on ? &self : nullptr);
+    io::File f = io::File::create(tmp, io::Mode::truncate, mpi_on ? &self : nullptr, user_block);
     const std::size_t nt = plan.tasks.size(), ns = plan.scenarios.size();
 
     std::vector<const TaskRecord*> rec(nt, nullptr);
@@ -132,12 +137,13 @@ void write_results_file(const std::string& path, const CampaignSpec& spec, const
                   "1");
     f.write_int64("tasks/run", col_int([&](std::size_t i) { return rec[i] ? rec[i]->run : 0; }), "1");
     f.write_int64("tasks/worker", col_int([&](std::size_t i) { return rec[i] ? rec[i]->worker : -1; }), "1");
-    std::vector<std::string> keys(nt), noise(nt), errors(nt), hosts(nt), bulk(nt);
+    std::vector<std::string> keys(nt), noise(nt), errors(nt), classes(nt), hosts(nt), bulk(nt);
     for (std::size_t i = 0; i < nt; ++i) {
       keys[i] = plan.tasks[i].task_key.hex();
       noise[i] = plan.tasks[i].noise_key.hex();
       if (rec[i]) {
         errors[i] = rec[i]->error;
+        classes[i] = class_name(rec[i]->failure);
         hosts[i] = rec[i]->host;
         if (rec[i]->status == TaskStatus::done) bulk[i] = rec[i]->bulk_file;
       }
@@ -145,6 +151,7 @@ void write_results_file(const std::string& path, const CampaignSpec& spec, const
     write_strings(f, "tasks/task_key", keys);
     write_strings(f, "tasks/noise_key", noise);
     write_strings(f, "tasks/error", errors);
+    write_strings(f, "tasks/failure_class", classes);
     write_strings(f, "tasks/host", hosts);
     write_strings(f, "tasks/bulk_file", bulk);
     // Bulk arrays stay in the per-task files the workers wrote; only links are made here.
@@ -281,7 +288,7 @@ void write_results_file(const std::string& path, const CampaignSpec& spec, const
     std::string est;
     for (const auto& e : plan.estimators) est += (est.empty() ? "" : ",") + e;
     f.set_attr("/", "schema", "ttlsim-campaign-results");
-    f.set_attr("/", "schema_version", std::int64_t{1});
+    f.set_attr("/", "schema_version", std::int64_t{2});
     f.set_attr("/", "campaign_name", spec.name);
     f.set_attr("/", "spec_text", spec.text);
     f.set_attr("/", "spec_sha256", sha256(spec.text).hex());
@@ -308,7 +315,9 @@ void write_results_file(const std::string& path, const CampaignSpec& spec, const
     f.set_attr("/", "n_pending", static_cast<std::int64_t>(p.pending));
     f.set_attr("/", "runs", std::int64_t{info.runs});
     f.set_attr("/", "history", info.history);
+    const std::vector<SealEntry> seal = seal_entries(f);
     f.close();
+    write_seal(tmp, user_block, seal);
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);

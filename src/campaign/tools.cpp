@@ -17,6 +17,7 @@
 #include "campaign/execute.hpp"
 #include "campaign/journal.hpp"
 #include "campaign/plan.hpp"
+#include "campaign/results_seal.hpp"
 #include "campaign/schema_text.hpp"
 #include "core/error.hpp"
 #include "io/hdf5_file.hpp"
@@ -187,7 +188,7 @@ void print_status(const std::string& results_path, bool json, std::ostream& out)
 }
 
 void export_csv(const std::string& results_path, std::ostream& out) {
-  const io::File f = io::File::open(results_path);
+  const io::File f = open_results(results_path);
   const auto scen_text = read_strings(f, "scenarios/canonical");
   std::vector<std::map<std::string, std::string>> canon;
   for (const auto& s : scen_text) canon.push_back(parse_canonical(s));
@@ -224,7 +225,7 @@ void export_csv(const std::string& results_path, std::ostream& out) {
 }
 
 bool replay_task(const std::string& results_path, std::size_t task_id, std::ostream& out) {
-  const io::File f = io::File::open(results_path);
+  const io::File f = open_results(results_path);
   const CampaignSpec spec =
       parse_campaign_spec(f.attr_string("/", "spec_text"), results_path + " (spec_text)");
   const std::string recorded_version = f.attr_string("/", "result_version");
@@ -350,9 +351,61 @@ void validate_bulk(const io::File& f, Problem& problem) {
 }
 }  // namespace
 
-std::vector<std::string> validate_results(const std::string& results_path) {
-  const io::File f = io::File::open(results_path);
-  const auto schema = nlohmann::json::parse(schema_v1_text);
+namespace {
+
+// Values the layout implies: row ids, status codes, scenario and seed indices, the counts.
+template <class Problem>
+void validate_values(const io::File& f, Problem& problem) {
+  const auto n_scenarios = f.attr_int("/", "n_scenarios"), n_seeds = f.attr_int("/", "n_seeds");
+  const auto id = f.read_int64("tasks/task_id"), scenario = f.read_int64("tasks/scenario"),
+             seed = f.read_int64("tasks/seed_index"), status = f.read_int64("tasks/status");
+  std::vector<std::int64_t> done(static_cast<std::size_t>(std::max<std::int64_t>(n_scenarios, 0)), 0);
+  std::vector<std::int64_t> failed(done.size(), 0);
+  std::int64_t counts[3] = {0, 0, 0};
+  auto bad = [&](const std::string& dataset, std::size_t row, std::int64_t value,
+                 const std::string& allowed) {
+    problem("dataset '" + dataset + "' row " + std::to_string(row) + " holds " + std::to_string(value) +
+            " (allowed: " + allowed + ")");
+  };
+  for (std::size_t i = 0; i < status.size(); ++i) {
+    const auto row = static_cast<std::int64_t>(i);
+    if (id[i] != row) return bad("tasks/task_id", i, id[i], "the row number " + std::to_string(i));
+    if (status[i] < 0 || status[i] > 2)
+      return bad("tasks/status", i, status[i], "0 pending, 1 done, 2 failed");
+    if (scenario[i] < 0 || scenario[i] >= n_scenarios)
+      return bad("tasks/scenario", i, scenario[i], "0.." + std::to_string(n_scenarios - 1));
+    if (seed[i] < 0 || seed[i] >= n_seeds)
+      return bad("tasks/seed_index", i, seed[i], "0.." + std::to_string(n_seeds - 1));
+    if (scenario[i] * n_seeds + seed[i] != row)
+      return bad("tasks/scenario", i, scenario[i], "task_id = scenario · n_seeds + seed_index");
+    ++counts[status[i]];
+    if (status[i] == 1) ++done[static_cast<std::size_t>(scenario[i])];
+    if (status[i] == 2) ++failed[static_cast<std::size_t>(scenario[i])];
+  }
+  const auto simulation = f.read_int64("scenarios/simulation");
+  const auto n_simulations = f.attr_int("/", "n_simulations");
+  for (std::size_t s = 0; s < simulation.size(); ++s)
+    if (simulation[s] < 0 || simulation[s] >= n_simulations)
+      return bad("scenarios/simulation", s, simulation[s], "0.." + std::to_string(n_simulations - 1));
+  const std::pair<const char*, const std::vector<std::int64_t>*> per_scenario[] = {
+      {"scenarios/n_done", &done}, {"scenarios/n_failed", &failed}};
+  for (const auto& [path, expected] : per_scenario) {
+    const auto stored = f.read_int64(path);
+    for (std::size_t s = 0; s < stored.size(); ++s)
+      if (stored[s] != (*expected)[s])
+        return bad(path, s, stored[s], std::to_string((*expected)[s]) + " as tasks/status counts");
+  }
+  const std::pair<const char*, std::int64_t> totals[] = {
+      {"n_pending", counts[0]}, {"n_done", counts[1]}, {"n_failed", counts[2]}};
+  for (const auto& [name, n] : totals)
+    if (f.attr_int("/", name) != n)
+      return problem("root attribute '" + std::string(name) + "' = " + std::to_string(f.attr_int("/", name)) +
+                     ", but tasks/status counts " + std::to_string(n));
+}
+
+std::vector<std::string> validate_schema(const io::File& f, bool sealed, std::string* summary) {
+  const std::string& results_path = f.path();
+  const auto schema = nlohmann::json::parse(schema_text);
   std::vector<std::string> problems;
   auto problem = [&](const std::string& s) { problems.push_back(results_path + ": " + s); };
 
@@ -360,13 +413,24 @@ std::vector<std::string> validate_results(const std::string& results_path) {
     problem("root attribute 'schema' is missing or not '" + schema.at("schema").get<std::string>() + "'");
     return problems;
   }
-  if (f.attr_int("/", "schema_version") != schema.at("version").get<std::int64_t>()) {
-    problem("schema_version " + std::to_string(f.attr_int("/", "schema_version")) +
-            " is not supported (this build: " + std::to_string(schema.at("version").get<int>()) + ")");
+  // Version 1 files (no seal, no tasks/failure_class) are still read: their layout is the same.
+  const std::int64_t version = f.attr_int("/", "schema_version");
+  const std::int64_t current = schema.at("version").get<std::int64_t>();
+  if (version != current && version != current - 1) {
+    problem("schema_version " + std::to_string(version) + " is not supported (this build: " +
+            std::to_string(current - 1) + " and " + std::to_string(current) + ")");
     return problems;
   }
+  if (version == current && !sealed) {
+    problem("the integrity seal in the file's first bytes (user block) is missing: they were overwritten");
+    return problems;
+  }
+  *summary = "ttlsim-campaign-results schema v" + std::to_string(version) +
+             (sealed ? ", integrity seal verified" : ", no integrity seal: damage cannot be detected");
   // "optional": true marks entries added to v1 later: files of earlier builds lack them.
   auto optional = [](const nlohmann::json& e) { return e.value("optional", false); };
+  // "since": entries newer than the file's version.
+  auto newer = [&](const nlohmann::json& e) { return e.value("since", std::int64_t{1}) > version; };
   for (const auto& a : schema.at("root_attributes")) {
     const std::string name = a.at("name");
     if (!f.has_attr("/", name)) {
@@ -389,6 +453,7 @@ std::vector<std::string> validate_results(const std::string& results_path) {
   for (std::string e; std::getline(est, e, ',');) estimators.push_back(e);
 
   for (const auto& d : schema.at("datasets")) {
+    if (newer(d)) continue;
     const std::string pattern = d.at("path");
     std::vector<std::string> paths;
     const auto ph = pattern.find("{estimator}");
@@ -434,8 +499,22 @@ std::vector<std::string> validate_results(const std::string& results_path) {
                 d.at("units").get<std::string>() + "'");
     }
   }
+  if (problems.empty()) validate_values(f, problem);
   if (problems.empty()) validate_bulk(f, problem);
   return problems;
+}
+
+}  // namespace
+
+std::vector<std::string> validate_results(const std::string& results_path, std::string* summary) {
+  // The seal is checked with plain reads first: HDF5 never decodes a damaged file.
+  const SealCheck seal = check_seal(results_path);
+  if (!seal.problems.empty()) return seal.problems;
+  try {
+    return validate_schema(io::File::open(results_path), seal.sealed, summary);
+  } catch (const std::exception& e) {
+    return {results_path + ": cannot be read: " + e.what()};
+  }
 }
 
 }  // namespace ttlsim::campaign

@@ -17,7 +17,9 @@ void export_csv(const std::string& results_path, std::ostream& out);
 // result field bit for bit with the stored row. Returns true when it reproduces.
 bool replay_task(const std::string& results_path, std::size_t task_id, std::ostream& out);
 
-// Problems of a results file against the machine-readable schema (empty: valid).
-std::vector<std::string> validate_results(const std::string& results_path);
+// Problems of a results file: a damaged integrity seal (checked before HDF5 reads anything), the
+// machine-readable schema, values the layout implies (status codes, indices, counts), bulk links.
+// Empty: valid, and summary says which schema version and whether a seal was verified.
+std::vector<std::string> validate_results(const std::string& results_path, std::string* summary);
 
 }  // namespace ttlsim::campaign

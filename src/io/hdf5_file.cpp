@@ -214,13 +214,16 @@ Handle access_plist(const MPI_Comm* comm) {
 }
 }  // namespace
 
-File File::create(const std::string& path, Mode mode, const MPI_Comm* comm) {
+File File::create(const std::string& path, Mode mode, const MPI_Comm* comm, std::size_t user_block) {
   silence_hdf5_errors();
   if (mode != Mode::truncate && mode != Mode::create_new)
     throw Error("File::create('" + path + "') needs Mode::truncate or Mode::create_new");
   Handle fapl = access_plist(comm);
+  Handle fcpl(H5Pcreate(H5P_FILE_CREATE));
+  if (user_block > 0 && H5Pset_userblock(fcpl.get(), user_block) < 0)
+    throw Error("File::create('" + path + "'): invalid user block size " + std::to_string(user_block));
   const unsigned flags = mode == Mode::truncate ? H5F_ACC_TRUNC : H5F_ACC_EXCL;
-  Handle f(H5Fcreate(path.c_str(), flags, H5P_DEFAULT, fapl.get()));
+  Handle f(H5Fcreate(path.c_str(), flags, fcpl.get(), fapl.get()));
   if (!f.valid()) throw InputError("cannot create HDF5 file '" + path + "'" + hdf5_message());
   return File(path, std::move(f), comm != nullptr);
 }

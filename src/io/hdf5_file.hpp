@@ -67,7 +67,10 @@ enum class Mode {
 class File {
  public:
   // Create a file (Mode::truncate or Mode::create_new). With comm, opens it through MPI-IO.
-  static File create(const std::string& path, Mode mode = Mode::truncate, const MPI_Comm* comm = nullptr);
+  // user_block > 0 (a power of two ≥ 512) reserves that many bytes at the start of the file for
+  // the caller's own use; HDF5 never reads or writes them.
+  static File create(const std::string& path, Mode mode = Mode::truncate, const MPI_Comm* comm = nullptr,
+                     std::size_t user_block = 0);
   // Open an existing file (Mode::read or Mode::read_write); a missing file is an InputError.
   static File open(const std::string& path, Mode mode = Mode::read, const MPI_Comm* comm = nullptr);
 

@@ -71,8 +71,9 @@ expect_fail 3 "2 environment-failed" "$TTLSIM" campaign run mixed.toml --out m.h
 $PY - <<'PY'
 import h5py
 f = h5py.File("m.h5")
-scen, attempts = f["tasks/scenario"][()], f["tasks/attempts"][()]
+scen, attempts, cls = f["tasks/scenario"][()], f["tasks/attempts"][()], f["tasks/failure_class"][()]
 assert (attempts[scen == 2] == 2).all() and (attempts[scen == 1] == 1).all(), attempts  # only bad_alloc reran
+assert set(cls[scen == 1]) == {b"deterministic"} and set(cls[scen == 2]) == {b"environment"}, cls
 print("resume reran the environment failures only:", attempts)
 PY
 

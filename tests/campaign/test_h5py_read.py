@@ -29,7 +29,7 @@ values = [0.0, 0.02]
     subprocess.run([ttlsim, "-q", "campaign", "run", spec, "--out", out], check=True)
     with h5py.File(out, "r") as f:
         n = f.attrs["n_tasks"]
-        assert n == 6 and f.attrs["n_scenarios"] == 2 and f.attrs["schema_version"] == 1
+        assert n == 6 and f.attrs["n_scenarios"] == 2 and f.attrs["schema_version"] == 2
         assert f.attrs["estimators"] == "ls,tikhonov-fixed"
         expect = {
             "tasks/c_true": ((n, 24), "f8", "m/rad"),

@@ -32,6 +32,7 @@ import h5py
 with h5py.File("tampered.h5", "r+") as f:
     d = f["tasks/estimators/ls/c_hat"]
     d[7, 3] = d[7, 3] * (1 + 2**-52)'
+$PY "$SRC/tests/campaign/reseal.py" tampered.h5  # a consistent file whose value differs
 expect_fail 1 "does not reproduce" "$TTLSIM" campaign replay tampered.h5 7
 grep -q "tasks/estimators/ls/c_hat\[3\]" out.txt || fail "replay did not name the differing value"
 echo PASS

@@ -1,6 +1,6 @@
 #!/bin/bash
 # `ttlsim validate` passes on a produced file and fails, naming the problem, on a file with a
-# missing dataset, a wrong shape, a wrong dtype or wrong units.
+# missing dataset, a wrong shape, a wrong dtype or wrong units (resealed: integrity.sh tests the seal).
 source "$(dirname "$0")/common.sh"
 write_spec spec.toml 2 0.0 ''
 "$TTLSIM" campaign run spec.toml --out r.h5 2> run.log
@@ -21,6 +21,8 @@ for name, edit in [
     with h5py.File(f"{name}.h5", "r+") as f:
         edit(f)
 PY
+# The edits are deliberate: reseal them, so that validate reaches the schema checks.
+for name in missing shape dtype units attr; do $PY "$SRC/tests/campaign/reseal.py" "$name.h5"; done
 expect_fail 2 "dataset 'tasks/estimators/ls/rms' is missing" "$TTLSIM" validate missing.h5
 expect_fail 2 "dataset 'tasks/c_true' has shape (12, 23), expected (n_tasks=12, 24)" "$TTLSIM" validate shape.h5
 expect_fail 2 "dataset 'tasks/status' has the wrong dtype (expected int64)" "$TTLSIM" validate dtype.h5
