@@ -536,9 +536,10 @@ void run_campaign_process(const RunOptions& opt) {
     // Bad input (before any work), an incomplete campaign and failed tasks (after the run) are
     // raised once every rank was told to stop; anything else may leave workers waiting.
     const auto* err = dynamic_cast<const Error*>(&e);
-    if (!err || err->exit_code() == ExitCode::failure) {
+    // MPI_Abort ends the process before main() could report the error: report it here.
+    if (size > 1 && (!err || err->exit_code() == ExitCode::failure)) {
       spdlog::error("{}", e.what());
-      if (size > 1) MPI_Abort(MPI_COMM_WORLD, static_cast<int>(ExitCode::failure));
+      MPI_Abort(MPI_COMM_WORLD, static_cast<int>(ExitCode::failure));
     }
     MPI_Finalize();
     throw;

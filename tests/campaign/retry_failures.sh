@@ -91,4 +91,8 @@ assert (run[scen == 1] == 3).all() and (attempts[scen == 1] == 2).all(), (run, a
 assert (run[scen == 0] == 1).all() and (attempts[scen == 0] == 1).all(), (run, attempts)  # done: kept
 print("--retry-failed reran the deterministic failures only:", run, attempts)
 PY
+# Journals of builds before the classes have none: their failed records are retried by --resume.
+sed -i 's/"class":"deterministic",//' d.h5.journal
+expect_fail 4 "failed deterministically" "$TTLSIM" campaign run det.toml --out d.h5 --resume
+$PY -c 'import h5py; r = h5py.File("d.h5")["tasks/run"][()]; assert list(r) == [1, 1, 4, 4], r'
 echo PASS
