@@ -7,7 +7,8 @@ ttlsim_test(NAME campaign_single_task SOURCES test_single_task.cpp DEPS ttlsim::
 # Shell-driven integration tests: run the ttlsim executable, under mpirun where it matters.
 set(CAMPAIGN_SHELL_TESTS determinism:mpi kill_resume:mpi drain_resume:mpi extend_seeds:mpi failures:mpi
                          bad_input:integration validate:integration tools:mpi bulk:mpi
-                         journal_repair:integration retry_failures:mpi signals:mpi integrity:integration)
+                         journal_repair:integration retry_failures:mpi signals:mpi integrity:integration
+                         chain_exit_codes:mpi)
 foreach(entry IN LISTS CAMPAIGN_SHELL_TESTS)
   string(REPLACE ":" ";" parts ${entry})
   list(GET parts 0 name)

@@ -105,3 +105,9 @@ values = [0.0, 0.023]
 $4
 TOML
 }
+scenario_spec() {  # file seed key value...: one explicit scenario per value, 2 seeds each
+  local file=$1 seed=$2 key=$3
+  shift 3
+  printf '[campaign]\nname = "classes"\nseed = %s\nseeds = 2\n[base]\nsynthetic.samples = 60\n' "$seed" > "$file"
+  for v in "$@"; do printf '[[scenarios]]\n%s = "%s"\n' "$key" "$v" >> "$file"; done
+}

@@ -24,12 +24,6 @@ synthetic.sleep = 0.0
 synthetic.sleep = 1.0
 TOML
 }
-scenario_spec() {  # file seed key value...: one explicit scenario per value, 2 seeds each
-  local file=$1 seed=$2 key=$3
-  shift 3
-  printf '[campaign]\nname = "classes"\nseed = %s\nseeds = 2\n[base]\nsynthetic.samples = 60\n' "$seed" > "$file"
-  for v in "$@"; do printf '[[scenarios]]\n%s = "%s"\n' "$key" "$v" >> "$file"; done
-}
 env_spec fixed.toml 0
 "$TTLSIM" campaign run fixed.toml --out ref.h5 2> ref.log
 
