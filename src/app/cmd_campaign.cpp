@@ -19,7 +19,7 @@ namespace ttlsim::app {
 
 namespace {
 
-// Bytes per task row and per scenario row of the results file (results-schema/v1.json):
+// Bytes per task row and per scenario row of the results file (results-schema/v2.json):
 // 7 int64 + 181 float64 + ~150 bytes of strings per task, 54 float64 per task and estimator,
 // ~300 bytes + 3 int64 + 584 float64 per scenario and estimator.
 double results_bytes(const campaign::Plan& plan) {
