@@ -1,7 +1,6 @@
 #include "campaign/results_file.hpp"
 
 #include <hdf5.h>
-#include <mpi.h>
 
 #include <cmath>
 #include <cstdio>
@@ -20,8 +19,8 @@ namespace {
 
 using io::Shape;
 
-// Fixed-length, null-padded string dataset (h5py reads bytes). Fixed length keeps it writable
-// through MPI-IO, which has no variable-length data in parallel HDF5 1.10.
+// Fixed-length, null-padded string dataset (h5py reads bytes). Fixed length keeps the layout
+// writable through MPI-IO, which has no variable-length data in parallel HDF5 1.10.
 void write_strings(io::File& f, const std::string& path, const std::vector<std::string>& values) {
   std::size_t width = 1;
   for (const auto& v : values) width = std::max(width, v.size());
@@ -81,15 +80,12 @@ Progress progress_of(const Plan& plan, const JournalContent& journal) {
 void write_results_file(const std::string& path, const CampaignSpec& spec, const Plan& plan,
                         const JournalContent& journal, const RunInfo& info) {
   const std::string tmp = path + ".tmp";
-  int mpi_on = 0;
-  MPI_Initialized(&mpi_on);
-  MPI_Comm self = MPI_COMM_SELF;
   // Room for the seal: 21 per-task and 5 per-scenario or simulation datasets, 17 more per estimator.
   std::size_t longest = 0;
   for (const auto& e : plan.estimators) longest = std::max(longest, e.size());
   const std::size_t user_block = seal_size(26 + 17 * plan.estimators.size(), 48 + longest);
   {
-    io::File f = io::File::create(tmp, io::Mode::truncate, mpi_on ? &self : nullptr, user_block);
+    io::File f = io::File::create_in_memory(tmp, user_block);
     const std::size_t nt = plan.tasks.size(), ns = plan.scenarios.size();
 
     std::vector<const TaskRecord*> rec(nt, nullptr);
@@ -316,8 +312,7 @@ void write_results_file(const std::string& path, const CampaignSpec& spec, const
     f.set_attr("/", "runs", std::int64_t{info.runs});
     f.set_attr("/", "history", info.history);
     const std::vector<SealEntry> seal = seal_entries(f);
-    f.close();
-    write_seal(tmp, user_block, seal);
+    write_sealed(tmp, f.image(), user_block, seal);
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);

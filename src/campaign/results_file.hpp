@@ -18,8 +18,9 @@ struct RunInfo {
   int runs = 1;
 };
 
-// Write the results file through HDF5's MPI-IO driver on MPI_COMM_SELF when MPI is initialised
-// (rank 0 holds every small per-task row), through the default driver otherwise.
+// Write the results file: built in memory (HDF5's core driver; rank 0 holds every small per-task
+// row anyway), sealed (campaign/results_seal.hpp), then written with plain writes and fsync'd, so a
+// full disk or a size limit is one clear error, never a half-closed HDF5 file.
 void write_results_file(const std::string& path, const CampaignSpec& spec, const Plan& plan,
                         const JournalContent& journal, const RunInfo& info);
 

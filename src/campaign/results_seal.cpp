@@ -3,10 +3,12 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 
 #include "campaign/sha256.hpp"
 #include "core/error.hpp"
@@ -69,27 +71,39 @@ std::vector<SealEntry> seal_entries(const io::File& f) {
   return out;
 }
 
-void write_seal(const std::string& path, std::size_t user_block, const std::vector<SealEntry>& entries) {
-  std::ifstream in(path, std::ios::binary);
-  in.seekg(0, std::ios::end);
-  const auto size = static_cast<unsigned long long>(in.tellg());
+void write_sealed(const std::string& path, const std::string& image, std::size_t user_block,
+                  const std::vector<SealEntry>& entries) {
+  // The image starts at the superblock: the user block goes in front of it.
   std::ostringstream text;
-  text << seal_magic << "\nfile " << sha256(read_bytes(in, user_block, size - user_block)).hex() << "\n";
+  text << seal_magic << "\nfile " << sha256(image).hex() << "\n";
   for (const auto& e : entries)
     text << e.offset << " " << e.bytes << " " << e.sha256 << " " << e.path << "\n";
-  std::string block = text.str();
-  block += "end " + sha256(block).hex() + "\n";
-  if (block.size() > user_block)
-    throw Error(path + ": the integrity seal (" + std::to_string(block.size()) +
+  std::string bytes = text.str();
+  bytes += "end " + sha256(bytes).hex() + "\n";
+  if (bytes.size() > user_block)
+    throw Error(path + ": the integrity seal (" + std::to_string(bytes.size()) +
                 " bytes) does not fit the user block of " + std::to_string(user_block) + " bytes");
-  block.resize(user_block, '\0');
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
-  const bool ok = fd >= 0 &&
-                  ::pwrite(fd, block.data(), block.size(), 0) == static_cast<ssize_t>(block.size()) &&
-                  ::fsync(fd) == 0;
+  bytes.resize(user_block, '\0');
+  bytes += image;
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  bool ok = fd >= 0;
+  for (std::size_t done = 0; ok && done < bytes.size();) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    ok = n > 0;
+    if (ok) done += static_cast<std::size_t>(n);
+  }
+  ok = ok && ::fsync(fd) == 0;
   const int err = errno;
   if (fd >= 0) ::close(fd);
-  if (!ok) throw Error(path + ": cannot write the integrity seal: " + std::strerror(err));
+  if (!ok) {
+    std::string msg = path + ": cannot write the results file: " + std::strerror(err);
+    if (err == ENOSPC || err == EDQUOT || err == EFBIG)
+      msg +=
+          " (the disk is full or a quota or file-size limit was reached: free space or raise the limit, "
+          "then rerun with --resume; the journal keeps every finished task)";
+    throw Error(msg);
+  }
 }
 
 SealCheck check_seal(const std::string& path) {

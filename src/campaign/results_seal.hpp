@@ -30,8 +30,10 @@ struct SealEntry {
 // the location and checksum of its raw data. f must be open; call after every write.
 std::vector<SealEntry> seal_entries(const io::File& f);
 
-// Write the manifest into the user block of the closed file at path and fsync it.
-void write_seal(const std::string& path, std::size_t user_block, const std::vector<SealEntry>& entries);
+// Write the user block with the manifest, then the file image (io::File::image, which starts at the
+// superblock), to path, and fsync it.
+void write_sealed(const std::string& path, const std::string& image, std::size_t user_block,
+                  const std::vector<SealEntry>& entries);
 
 struct SealCheck {
   bool sealed = false;                // the file has a user block (schema version ≥ 2 files must)

@@ -214,18 +214,36 @@ Handle access_plist(const MPI_Comm* comm) {
 }
 }  // namespace
 
-File File::create(const std::string& path, Mode mode, const MPI_Comm* comm, std::size_t user_block) {
+File File::create(const std::string& path, Mode mode, const MPI_Comm* comm) {
   silence_hdf5_errors();
   if (mode != Mode::truncate && mode != Mode::create_new)
     throw Error("File::create('" + path + "') needs Mode::truncate or Mode::create_new");
   Handle fapl = access_plist(comm);
-  Handle fcpl(H5Pcreate(H5P_FILE_CREATE));
-  if (user_block > 0 && H5Pset_userblock(fcpl.get(), user_block) < 0)
-    throw Error("File::create('" + path + "'): invalid user block size " + std::to_string(user_block));
   const unsigned flags = mode == Mode::truncate ? H5F_ACC_TRUNC : H5F_ACC_EXCL;
-  Handle f(H5Fcreate(path.c_str(), flags, fcpl.get(), fapl.get()));
+  Handle f(H5Fcreate(path.c_str(), flags, H5P_DEFAULT, fapl.get()));
   if (!f.valid()) throw InputError("cannot create HDF5 file '" + path + "'" + hdf5_message());
   return File(path, std::move(f), comm != nullptr);
+}
+
+File File::create_in_memory(const std::string& path, std::size_t user_block) {
+  silence_hdf5_errors();
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS));
+  H5Pset_fapl_core(fapl.get(), std::size_t{1} << 20, 0);  // grow by 1 MiB, no backing file
+  Handle fcpl(H5Pcreate(H5P_FILE_CREATE));
+  if (user_block > 0 && H5Pset_userblock(fcpl.get(), user_block) < 0)
+    throw Error("HDF5 file '" + path + "': invalid user block size " + std::to_string(user_block));
+  Handle f(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()));
+  if (!f.valid()) throw Error("cannot create HDF5 file '" + path + "' in memory" + hdf5_message());
+  return File(path, std::move(f), false);
+}
+
+std::string File::image() const {
+  flush();
+  const ssize_t n = H5Fget_file_image(file_.get(), nullptr, 0);
+  std::string bytes(n > 0 ? static_cast<std::size_t>(n) : 0, '\0');
+  if (n <= 0 || H5Fget_file_image(file_.get(), bytes.data(), bytes.size()) != n)
+    throw Error("cannot take the image of HDF5 file '" + path_ + "'" + hdf5_message());
+  return bytes;
 }
 
 File File::open(const std::string& path, Mode mode, const MPI_Comm* comm) {

@@ -67,10 +67,12 @@ enum class Mode {
 class File {
  public:
   // Create a file (Mode::truncate or Mode::create_new). With comm, opens it through MPI-IO.
-  // user_block > 0 (a power of two ≥ 512) reserves that many bytes at the start of the file for
-  // the caller's own use; HDF5 never reads or writes them.
-  static File create(const std::string& path, Mode mode = Mode::truncate, const MPI_Comm* comm = nullptr,
-                     std::size_t user_block = 0);
+  static File create(const std::string& path, Mode mode = Mode::truncate, const MPI_Comm* comm = nullptr);
+  // Create a file in memory only (HDF5's core driver); path names it in messages. image() gives its
+  // bytes, which the caller writes itself (and so sees every write error of the file system).
+  // user_block > 0 (a power of two ≥ 512) reserves that many bytes in front of the superblock for
+  // the caller's own use; HDF5 never reads or writes them (they are not part of the image).
+  static File create_in_memory(const std::string& path, std::size_t user_block = 0);
   // Open an existing file (Mode::read or Mode::read_write); a missing file is an InputError.
   static File open(const std::string& path, Mode mode = Mode::read, const MPI_Comm* comm = nullptr);
 
@@ -84,6 +86,8 @@ class File {
   hid_t id() const { return file_.get(); }
   bool parallel() const { return parallel_; }
   void flush() const;
+  // The bytes of the file from its superblock on (HDF5's file image: the user block is not part of it).
+  std::string image() const;
 
   // --- structure -----------------------------------------------------------------------------
   // True when every component of path exists (a group, dataset or named type). "/" exists.

@@ -1,8 +1,9 @@
 #!/bin/bash
 # A torn last journal record (power loss, disk full, file-size limit) is cut off by the next run:
 # resume, status, resume, status all succeed and the campaign completes. A file-size limit hit
-# while running (ulimit -f: SIGXFSZ) ends the run with a message naming the journal; resuming under
-# the same limit fails the same way any number of times; with room again the campaign completes.
+# while running (ulimit -f: SIGXFSZ) ends the run with a message naming the journal (or the results
+# file); resuming under the same limit fails the same way any number of times; with room again the
+# campaign completes.
 source "$(dirname "$0")/common.sh"
 write_spec spec.toml 2 0.0 ''
 "$TTLSIM" campaign run spec.toml --out ref.h5 2> ref.log
@@ -65,4 +66,15 @@ done
 "$TTLSIM" campaign status q.h5 | grep -q "done 24/24" || fail "campaign not complete after the limit was lifted"
 "$TTLSIM" campaign run big.toml --out qref.h5 2> qref.log
 compare qref.h5 q.h5
+
+# The limit hit by the results file (the journal fits): one line, exit 1, no crash; then resume.
+set +e
+(ulimit -f 100; exec "$TTLSIM" campaign run spec.toml --out w.h5 2> w1.log)  # journal 72 kB, file 141 kB
+rc=$?
+set -e
+[ "$rc" -eq 1 ] || { cat w1.log; fail "results write under the size limit exited $rc, expected 1"; }
+grep -q "w.h5.tmp: cannot write the results file: File too large (the disk is full" w1.log ||
+  { cat w1.log; fail "no message for the results write"; }
+"$TTLSIM" campaign run spec.toml --out w.h5 --resume 2> w2.log
+compare ref.h5 w.h5
 echo PASS
