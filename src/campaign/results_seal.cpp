@@ -84,15 +84,16 @@ void write_sealed(const std::string& path, const std::string& image, std::size_t
     throw Error(path + ": the integrity seal (" + std::to_string(bytes.size()) +
                 " bytes) does not fit the user block of " + std::to_string(user_block) + " bytes");
   bytes.resize(user_block, '\0');
-  bytes += image;
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   bool ok = fd >= 0;
-  for (std::size_t done = 0; ok && done < bytes.size();) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    ok = n > 0;
-    if (ok) done += static_cast<std::size_t>(n);
-  }
+  const std::string* parts[] = {&bytes, &image};
+  for (const std::string* part : parts)
+    for (std::size_t done = 0; ok && done < part->size();) {
+      const ssize_t n = ::write(fd, part->data() + done, part->size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      ok = n > 0;
+      if (ok) done += static_cast<std::size_t>(n);
+    }
   ok = ok && ::fsync(fd) == 0;
   const int err = errno;
   if (fd >= 0) ::close(fd);
