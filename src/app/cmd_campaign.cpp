@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "app/commands.hpp"
 #include "app/slurm_jobs.hpp"
@@ -126,13 +127,18 @@ void register_campaign(CLI::App& app) {
   run_cmd->add_option("SPEC", run_opt.spec_path, "Campaign spec (TOML)")->required();
   run_cmd->add_option("--out", run_opt.out, "Results file (HDF5); journal, lock and logs go beside it")
       ->required();
-  run_cmd->add_flag("--resume", run_opt.resume,
-                    "Continue (or extend by seeds/grid points) the campaign in --out");
+  auto* resume_flag = run_cmd->add_flag("--resume", run_opt.resume,
+                                        "Continue (or extend by seeds/grid points) the campaign in --out; "
+                                        "reruns tasks that failed for an environment reason");
   run_cmd->add_flag(
       "--allow-large", run_opt.allow_large,
       "Run above the size limits (tasks, output bytes, memory per worker; docs/campaign-spec.md)");
   run_cmd->add_flag("--force-new-version", run_opt.force_new_version,
                     "With --resume: accept a changed spec or code version (recorded in the file's history)");
+  run_cmd
+      ->add_flag("--retry-failed", run_opt.retry_failed,
+                 "With --resume: rerun every failed task, deterministic failures included")
+      ->needs(resume_flag);
   run_cmd->callback([] { campaign::run_campaign_process(run_opt); });
 
   auto* status =
@@ -153,13 +159,15 @@ void register_campaign(CLI::App& app) {
   exp->add_flag("--csv", export_csv, "CSV format (one row per task and estimator)")->required();
   exp->add_option("-o,--output", export_out, "Output file (default: stdout)");
   exp->callback([] {
+    // Complete before anything is written: a damaged results file leaves no partial output.
+    std::ostringstream csv;
+    campaign::export_csv(export_file, csv);
     if (export_out.empty()) {
-      campaign::export_csv(export_file, std::cout);
+      std::cout << csv.str();
       return;
     }
     std::ofstream out(export_out);
-    if (!out) throw InputError(export_out + ": cannot write");
-    campaign::export_csv(export_file, out);
+    if (!(out << csv.str())) throw InputError(export_out + ": cannot write");
   });
 
   auto* replay =

@@ -20,7 +20,7 @@ trap 'show_failure $LINENO "$BASH_COMMAND"' ERR
 
 fail() { echo "FAIL: $*" >&2; exit 1; }
 mpi() { local n=$1; shift; mpirun --oversubscribe --bind-to none -np "$n" "$TTLSIM" "$@"; }
-compare() { $PY "$SRC/tests/campaign/compare_results.py" "$1" "$2" "$SRC/results-schema/v1.json"; }
+compare() { $PY "$SRC/tests/campaign/compare_results.py" "$1" "$2" "$SRC/results-schema/v2.json"; }
 # Expect a command to fail with a given exit code and a message containing a text.
 expect_fail() {
   local code=$1 text=$2; shift 2
@@ -104,4 +104,10 @@ key = "ttl.level"
 values = [0.0, 0.023]
 $4
 TOML
+}
+scenario_spec() {  # file seed key value...: one explicit scenario per value, 2 seeds each
+  local file=$1 seed=$2 key=$3
+  shift 3
+  printf '[campaign]\nname = "classes"\nseed = %s\nseeds = 2\npipeline = "synthetic"\n[base]\nsynthetic.samples = 60\n' "$seed" > "$file"
+  for v in "$@"; do printf '[[scenarios]]\n%s = "%s"\n' "$key" "$v" >> "$file"; done
 }

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Compare two ttlsim campaign results files on every result dataset (results-schema/v1.json,
+"""Compare two ttlsim campaign results files on every result dataset (results-schema/v2.json,
 "result": true), value by value and byte-equal, and check the campaign in A is complete.
 
     compare_results.py SCHEMA A B [--max-reruns K]
