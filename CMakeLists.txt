@@ -22,7 +22,7 @@ if(TTLSIM_BUILD_TESTS)
   enable_testing()
 endif()
 
-# One library per module folder (DESIGN.md module map); dependencies point downward only.
+# One library per module folder (docs/architecture.md); dependencies point downward only.
 set(TTLSIM_MODULES core io dsp orbits tdi instrument dynamics sensing control closedloop inference
                    pipeline campaign)
 foreach(m IN LISTS TTLSIM_MODULES)

@@ -1,5 +1,5 @@
 // Closed-loop costs: one spacecraft's step (sensing, four DFACS loops, RKF45 plant) without noise
-// generation, and the issue-5 benchmark: the constellation of three spacecraft for one day at
+// generation, and the one-day benchmark: the constellation of three spacecraft for one day at
 // 16 Hz with every App. A noise, the orbit sampling and the ADC of all 114 channels (SimProducts),
 // with the peak resident memory of the process (target ≤ 6 s on one core, ≤ 1 GiB).
 #include <benchmark/benchmark.h>
@@ -46,7 +46,7 @@ static std::vector<std::string> analysis_channels() {
   return c;
 }
 
-// Duration in seconds as the first benchmark argument (86400: the issue's one-day benchmark); the
+// Duration in seconds as the first benchmark argument (86400: the one-day benchmark); the
 // second selects the SimProducts channels: 0 all 114, 1 the 57 the analysis reads.
 static void BM_ConstellationDay(benchmark::State& state) {
   const char* file = TTLSIM_SOURCE_DIR "/params/lisa.toml";

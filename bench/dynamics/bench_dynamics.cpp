@@ -1,4 +1,4 @@
-// Open-loop plant of three spacecraft at 16 Hz (issue 4 benchmark): the fast RKF45 path and the ARKODE
+// Open-loop plant of three spacecraft at 16 Hz: the fast RKF45 path and the ARKODE
 // reference. Inputs are held sinusoids (not state-dependent: no controller cost is included); the
 // cost of a step does not depend on the values. BM_*_Day runs one day; ARKODE is timed on 1e4 s and
 // its day figure is that time × 8.64 (reported as the "day_s" counter).

@@ -1,4 +1,4 @@
-# ttlsim-bench: whole-task benchmark (issue 11). Wall and CPU time per stage, peak RSS; the
+# ttlsim-bench: whole-task benchmark. Wall and CPU time per stage, peak RSS; the
 # numbers are read by people (scripts/bench.sh writes a JSON summary), never asserted.
 add_executable(ttlsim-bench ttlsim_bench.cpp)
 target_link_libraries(ttlsim-bench PRIVATE ttlsim::pipeline CLI11::CLI11 nlohmann_json::nlohmann_json ttlsim_options)

@@ -1,4 +1,4 @@
-// ttlsim-bench task --duration S: one whole LISA task (issue 11) timed stage by stage — closed loop
+// ttlsim-bench task --duration S: one whole LISA task timed stage by stage — closed loop
 // + instrument (pipeline::simulate), TDI inputs (PreparedSimulation), assemble (TDI of the 24
 // regressors and the readout, band-pass, QR), solve, bulk spectra — then the analysis of one extra
 // coefficient set on the same simulation (the campaign's reuse path). Wall and CPU seconds per

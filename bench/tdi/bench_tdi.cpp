@@ -1,5 +1,5 @@
 // TDI on one day at 4 Hz (345 600 samples): X, Y, Z of the full readout plus 24 single-link
-// regressors (issue 3 target: ≤ 1.5 s on one core), and its parts.
+// regressors (target: ≤ 1.5 s on one core), and its parts.
 #include <benchmark/benchmark.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
 #pragma once
-// The constellation of three spacecraft (paper Methods: Closed-Loop Simulation; issue 5 items 2–3):
+// The constellation of three spacecraft (paper Methods: Closed-Loop Simulation):
 // each spacecraft is its own SpacecraftLoop (they are not coupled dynamically), driven by the
 // orbits through an OrbitSampler (breathing angle in its sensing, T_O/J, ω_O/J, ω̇_O/J in its EOM),
 // with its own noise streams NoiseStream(key, "sc<i>/<channel>"), so each spacecraft's numbers are
@@ -14,7 +14,7 @@
 // (−w[k+2] + 8w[k+1] − 8w[k−1] + w[k−2])/(12 dt) of the same samples that enter the angle
 // (gain sin-series error ≤ 0.1% below the ADC pass edge 1.1 Hz; the noise is drawn two samples ahead).
 //
-// Maneuvers (issue 7; closedloop/maneuver.hpp): the guidance of each spacecraft at t_k is summed
+// Maneuvers (closedloop/maneuver.hpp): the guidance of each spacecraft at t_k is summed
 // into its attitude and MOSA loop references. With pi3_ttl_rates the noise-free DWS rates are also
 // computed with the breathing angle fixed at π/3 (paper App. F: the TTL term modelled with π/3, the
 // DWS output with the orbit's angle).

@@ -34,8 +34,8 @@ inline constexpr double maneuver_nominal_h = 100e-9;  // [rad] H amplitude at am
 inline constexpr double maneuver_f1 = 26.0 / 600.0;   // [Hz] 43.3 mHz (Wegener et al.)
 inline constexpr double maneuver_f2 = 25.0 / 600.0;   // [Hz] 41.7 mHz
 inline constexpr double maneuver_f3 = 44.7e-3;        // [Hz]
-// Thruster limit (Exp. 2, PHYSICS_NOTES errata): angle 0.4 nrad·(1 Hz/f)², i.e. a constant angular
-// acceleration (2π)²·0.4 nrad·Hz² per spacecraft axis; in rate A_max = 2π·0.4 nrad·Hz²/f.
+// Thruster limit (Exp. 2; docs/physics-model.md "Paper errata"): angle 0.4 nrad·(1 Hz/f)², i.e. a
+// constant angular acceleration (2π)²·0.4 nrad·Hz² per spacecraft axis; in rate A_max = 2π·0.4 nrad·Hz²/f.
 inline constexpr double maneuver_angle_limit = 0.4e-9;  // [rad·Hz²]
 double maneuver_rate_limit(double f);                   // A_max(f) [rad/s]
 double maneuver_acceleration_limit();                   // (2π)²·0.4 nrad·Hz² [rad/s²]
@@ -84,7 +84,7 @@ std::vector<Excitation> maneuver_schedule(const ManeuverConfig& c);
 // [first onset, last offset] in physics time; (0, 0) for type none.
 std::pair<double, double> maneuver_span(const ManeuverConfig& c);
 
-// Fit window in output time (issue 7 item 3): [first onset + adc_delay, last offset + adc_delay +
+// Fit window in output time: [first onset + adc_delay, last offset + adc_delay +
 // tdi_span]; 1400 s at the defaults. InputError for type none.
 std::pair<double, double> maneuver_fit_window(const ManeuverConfig& c, double adc_delay,
                                               double tdi_span = 100.0);

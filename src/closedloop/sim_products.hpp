@@ -1,5 +1,5 @@
 #pragma once
-// What the closed loop hands on (DESIGN.md data flow; issue 5 item 3): every channel at the output
+// What the closed loop hands on (docs/architecture.md, data flow): every channel at the output
 // rate (4 Hz) after the ADC (the same anti-aliasing FIR on every channel, decimation 16 Hz → 4 Hz).
 // Channel names are the dataset paths below /timeseries (docs/physics-model/closedloop.md):
 //   states/scI/{theta,eta,phi}[_rate]        spacecraft I jitter α_B/O [rad], ω_B/O^B [rad/s]

@@ -10,7 +10,7 @@
 // (Θ, H, Φ, φ1, φ2) and their rates. MOSA η is not actuated nor driven to first order: omitted.
 //
 // Translational plant: test mass i relative to its housing, H_i frame (ρ_i, 3 each):
-// ρ_i'' = −R_i F/m_sc + E_i f_i/m_tm − R_i Σ_j R_jᵀ E_j f_j/m_sc − K ρ_i (PHYSICS_NOTES rotating-frame
+// ρ_i'' = −R_i F/m_sc + E_i f_i/m_tm − R_i Σ_j R_jᵀ E_j f_j/m_sc − K ρ_i (textbook rotating-frame
 // form without the rotation terms, which are second order), R_i = R_z(±π/6) passive (B → H_i), E_i
 // puts (f_y, f_z) on the H_i y, z axes. Inputs (F_x, F_y, F_z, f_y1, f_z1, f_y2, f_z2); outputs: raw
 // (x1, y1, z1, x2, y2, z2), then the truth ρ and its rate.

@@ -1,5 +1,5 @@
 #pragma once
-// Counter-based noise streams (DESIGN.md, Conventions: Randomness).
+// Counter-based noise streams (docs/architecture.md, "Keys and determinism").
 //
 // A stream is identified by (key, stream name), the key being two 64-bit words (a task's noise or
 // truth key: the first 128 bits of its SHA-256, docs/campaign-spec.md "Keys"). Draw k of a stream is a

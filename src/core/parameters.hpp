@@ -1,6 +1,6 @@
 #pragma once
 // Physical parameters of the plant and every App. A noise level, read from the one parameter file
-// (DESIGN.md, Conventions; default params/lisa.toml). SI units throughout. Values and their sources
+// (default params/lisa.toml; docs/architecture.md). SI units throughout. Values and their sources
 // are documented in docs/physics-model/dynamics.md and sensing.md.
 //
 // The loader validates every key of the sections it owns ([spacecraft], [mosa], [test_mass],

@@ -1,6 +1,6 @@
 #pragma once
 // Coloured Gaussian noise with a one-sided PSD that is a sum of power laws, generated in streaming
-// blocks from counter-based white noise (PHYSICS_NOTES: Noise generation; paper App. A noises).
+// blocks from counter-based white noise (paper App. A noises; docs/physics-model/noise.md).
 //
 //   S(f) = a_m4·f⁻⁴ + a_m2·f⁻² + a_0 + a_p2·f²        [quantity²/Hz]
 //
@@ -43,7 +43,7 @@ struct PsdShape {
   // White noise of one-sided ASD `asd`.
   static PsdShape white(double asd);
 
-  // Laser frequency noise [Hz²/Hz]: asd²·[1 + (f_knee/f)⁴] (PHYSICS_NOTES, LISA Instrument),
+  // Laser frequency noise [Hz²/Hz]: asd²·[1 + (f_knee/f)⁴] (LISA Instrument),
   // asd = 30 Hz/√Hz in the paper (App. A). ⇒ a_0 = asd², a_m4 = asd²·f_knee⁴.
   static PsdShape laser(double asd, double f_knee = 2e-3);
 

@@ -1,5 +1,5 @@
 #pragma once
-// Centred Lagrange fractional-delay interpolation (PHYSICS_NOTES "TDI (PyTDI conventions)":
+// Centred Lagrange fractional-delay interpolation (PyTDI conventions:
 // odd order, 31 for data, 5 for the delays themselves).
 //
 // An interpolator of odd order N uses the N+1 samples i0 − (N−1)/2 … i0 + (N+1)/2 around the target

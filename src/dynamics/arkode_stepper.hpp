@@ -2,7 +2,7 @@
 // The reference integrator: SUNDIALS ARKODE ERKStep with the Fehlberg 6(4)5 table
 // (ARKODE_FEHLBERG_6_4_5, propagating the 5th-order solution) at a fixed step (paper App. A: RKF45).
 //
-// Held-input pitfall (PHYSICS_NOTES): ERKStep starts each step from the derivative it stored at the
+// Held-input pitfall: ERKStep starts each step from the derivative it stored at the
 // end of the previous one, i.e. computed with the previous step's inputs. step() therefore calls
 // ERKStepReset before every step, so the first stage is evaluated with the inputs of this step.
 #include <memory>

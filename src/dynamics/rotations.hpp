@@ -135,7 +135,7 @@ inline Mat3 cardan_rate_matrix(const Vec3& alpha) {
   return m;
 }
 
-// E(α)⁻¹: α̇ = E⁻¹·ω (PHYSICS_NOTES: Θ̇ = p + (q sinΘ + r cosΘ) tanH, Ḣ = q cosΘ − r sinΘ,
+// E(α)⁻¹: α̇ = E⁻¹·ω (Θ̇ = p + (q sinΘ + r cosΘ) tanH, Ḣ = q cosΘ − r sinΘ,
 // Φ̇ = (q sinΘ + r cosΘ)/cosH). Singular at H = ±π/2 (gimbal lock).
 inline Mat3 cardan_rate_matrix_inverse(const Vec3& alpha) {
   const double ct = std::cos(alpha(0)), st = std::sin(alpha(0));

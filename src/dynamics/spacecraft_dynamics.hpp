@@ -1,7 +1,7 @@
 #pragma once
 // Equations of motion of one spacecraft: attitude (paper Eq. eom-sc-attitude), both MOSAs
 // (Eq. eom-mosa-attitude), translation relative to the ideal orbit, and the two test masses
-// relative to their housings (rotating-frame form, PHYSICS_NOTES; coupling terms of Results: Exp. 2).
+// relative to their housings (textbook rotating-frame form; coupling terms of Results: Exp. 2).
 // Inputs are held constant over each physics step; see docs/physics-model/dynamics.md.
 #include <array>
 

@@ -1,6 +1,6 @@
 #pragma once
-// One simulation prepared for any number of analysis variants (DESIGN.md "Simulation axes vs
-// analysis axes"): the DWS regressors, the true-rate regressors and the no-TTL readout through
+// One simulation prepared for any number of analysis variants (docs/architecture.md,
+// "One task"): the DWS regressors, the true-rate regressors and the no-TTL readout through
 // ONE TDI evaluation, the App. B band-pass and crop, the QR factorisation and the projected
 // readout model S(C) = S_0 + A_true·C. Each coefficient set, estimator and λ then costs 24 × 24 work.
 #include <optional>

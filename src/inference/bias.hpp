@@ -5,7 +5,8 @@
 // of the filtered spacecraft jitters (Θ, H, Φ), MOSA jitters (η, φ) and DWS readout noises
 // (n_η, n_φ), all as rates; τ is the mean light travel time. The spectral shapes are assumed equal
 // across spacecraft and MOSAs (App. C), so the statistics of the 3 or 6 series are pooled.
-// The formulas are implemented as printed; PHYSICS_NOTES errata: compare |K| with the paper.
+// The formulas are implemented as printed; compare |K| with the paper
+// (docs/physics-model.md, "Paper errata").
 #include <array>
 #include <span>
 #include <vector>
@@ -50,7 +51,7 @@ BiasK bias_k(const JitterStats& j);
 // ij, ik, from C^Rx_ij, C^Rx_ik, C^Tx_ij, C^Tx_ik, with the OVERALL SIGN REVERSED: with K as
 // printed (positive ratios) the LS fits give bias = −(Eqs. bias-general-rx/tx), the usual
 // attenuation of errors-in-variables LS towards 0 (test BiasMonteCarlo; the paper's sign follows
-// its Ĉ = −(…)⁻¹(…) convention, PHYSICS_NOTES errata).
+// its Ĉ = −(…)⁻¹(…) convention, docs/physics-model.md "Paper errata").
 Coefficients predicted_bias(const BiasK& k, const Coefficients& c);
 // RMS of the bias for equal coefficients (Results: Inference Results): √(8(K_η3² + K_φ3²))·|C_eq|.
 double equal_bias_rms(const BiasK& k, double level);

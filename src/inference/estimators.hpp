@@ -2,7 +2,8 @@
 // LS and Tikhonov estimators of the 24 TTL coefficients (paper Methods: Parameter Estimation):
 //   Ĉ(λ) = (AᵀA + 3NλI)⁻¹ AᵀS,
 // with A the stacked (3N × 24) filtered regressors and S the stacked filtered readout. The sign is
-// the corrected one (PHYSICS_NOTES errata: A = −(ν0/c)·TDI[α̇^dws], so S_TTL ≈ A·C and Ĉ = +C).
+// the corrected one (docs/physics-model.md "Paper errata": A = −(ν0/c)·TDI[α̇^dws], so S_TTL ≈ A·C
+// and Ĉ = +C).
 //
 // Numerics: A is column-equilibrated (A_s = A·D⁻¹, unit-norm columns) and factorised once by
 // column-pivoting Householder QR, A_s·P = Q·R. Every readout is reduced to q = Q₁ᵀS (24 numbers),

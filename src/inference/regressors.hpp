@@ -1,6 +1,6 @@
 #pragma once
 // TTL regressors and the TTL readout term (paper Methods: TTL, with the sign convention of
-// PHYSICS_NOTES "Paper errata and choices": A = −(ν0/c)·TDI[α̇], so that S_TTL ≈ A·C).
+// docs/physics-model.md "Paper errata": A = −(ν0/c)·TDI[α̇], so that S_TTL ≈ A·C).
 //
 // Column k of A (24 columns, layout of coefficients.hpp) is TDI of one per-link input:
 //   Rx, MOSA ij:  −(ν0/c)·α̇_ij          in link ij,

@@ -1,6 +1,6 @@
 #pragma once
-// Beatnote frequency fluctuations of the six MOSAs (paper Methods: TDI, App. A; PHYSICS_NOTES
-// "Interferometry in frequency units"), simulated at the physics rate and passed through the ADC.
+// Beatnote frequency fluctuations of the six MOSAs (paper Methods: TDI, App. A; the LISA
+// Instrument model in frequency units), simulated at the physics rate and passed through the ADC.
 //
 // "Other beam minus local beam", for MOSA ij with adjacent MOSA ik, in Hz:
 //   distant_ij = (1 − τ̇_ij)·D_ij[p_ji − (ν0/c)(TTL_tx,ji − ẋ_ji)] − (ν0/c)(TTL_rx,ij − ẋ_ij)

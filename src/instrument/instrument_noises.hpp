@@ -1,6 +1,6 @@
 #pragma once
-// The instrument noises of the beatnote model (paper App. A; PHYSICS_NOTES "Interferometry in
-// frequency units"), each switchable, as streaming shaped-noise generators per MOSA.
+// The instrument noises of the beatnote model (paper App. A; the LISA Instrument
+// model in frequency units), each switchable, as streaming shaped-noise generators per MOSA.
 #include <optional>
 #include <span>
 

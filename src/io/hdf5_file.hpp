@@ -1,12 +1,12 @@
 #pragma once
-// RAII wrappers over the HDF5 C API (DESIGN.md: io/). One File owns one open HDF5 file; datasets
+// RAII wrappers over the HDF5 C API. One File owns one open HDF5 file; datasets
 // and attributes are addressed by slash-separated paths ("timeseries/isi/12"), groups are created
 // on demand. Serial access uses HDF5's default driver; passing an MPI communicator opens the file
 // through the MPI-IO driver (H5Pset_fapl_mpio), in which case every call that creates an object
 // (group, dataset, attribute) is collective over that communicator, as HDF5 requires.
 //
 // Arrays are stored row-major (C order, as h5py/numpy see them). Every numeric dataset carries a
-// `units` attribute (DESIGN.md, Conventions). HDF5's automatic error printing is switched off;
+// `units` attribute (docs/architecture.md, Conventions). HDF5's automatic error printing is switched off;
 // failures become exceptions: InputError when the file's content is not what the caller needs
 // (missing file, missing dataset/attribute, wrong shape, non-numeric type), Error otherwise. Every
 // message names the file and the object.

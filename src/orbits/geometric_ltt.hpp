@@ -1,5 +1,5 @@
 #pragma once
-// Light travel times from spacecraft positions (PHYSICS_NOTES "Orbits"; paper Methods: TDI):
+// Light travel times from spacecraft positions (LISA Orbits; paper Methods: TDI):
 // τ_ij(t) solves c·τ = |x_i(t) − x_j(t − τ)| (+ the Shapiro delay of the Sun, optional), found by
 // fixed-point iteration; τ̇_ij follows analytically by differentiating that relation.
 #include "orbits/orbits.hpp"

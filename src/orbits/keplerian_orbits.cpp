@@ -13,7 +13,7 @@ KeplerianOrbits::KeplerianOrbits(const KeplerianParameters& p) : GeometricLtt(p.
     throw InputError("Keplerian orbits: need 0 < arm_length < semi_major_axis / 10, got arm_length = " +
                      std::to_string(p.arm_length) +
                      " m, semi_major_axis = " + std::to_string(p.semi_major_axis) + " m");
-  // PHYSICS_NOTES "Orbits": α = L/(2a), ν = π/3 + 5α/8, e = √(1 + 4α cos ν/√3 + 4α²/3) − 1,
+  // LISA Orbits KeplerianOrbits: α = L/(2a), ν = π/3 + 5α/8, e = √(1 + 4α cos ν/√3 + 4α²/3) − 1,
   // tan i = α sin ν / (√3/2 + α cos ν).
   const double alpha = p.arm_length / (2.0 * p.semi_major_axis);
   const double nu = constants::pi / 3.0 + 5.0 * alpha / 8.0;

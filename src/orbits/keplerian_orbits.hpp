@@ -1,5 +1,5 @@
 #pragma once
-// Analytic Keplerian orbits of the three spacecraft (PHYSICS_NOTES "Orbits"; the LISA Orbits
+// Analytic Keplerian orbits of the three spacecraft (the LISA Orbits
 // `KeplerianOrbits` model, flexing minimised to second order in α = L/(2a)). Each spacecraft is on
 // an exact heliocentric Kepler ellipse, so positions, velocities and accelerations are analytic
 // (Kepler's equation solved by Newton); light travel times come from GeometricLtt.

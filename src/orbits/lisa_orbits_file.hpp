@@ -1,5 +1,5 @@
 #pragma once
-// LISA Orbits HDF5 files, layout v2+ (PHYSICS_NOTES "Orbits"; LISA Orbits `write_orbit_file`):
+// LISA Orbits HDF5 files, layout v2+ (LISA Orbits `write_orbit_file`):
 // root attributes t0 [s], dt [s], size, version, generator; float64 datasets on t_k = t0 + k·dt:
 // tcb/x, tcb/v, tcb/a (size, 3, 3) [m, m/s, m/s²] for (time, spacecraft, xyz), tcb/ltt [s] and
 // tcb/d_ltt [s/s] (size, 6) in the file link order [12, 23, 31, 13, 32, 21].

@@ -1,6 +1,6 @@
 #pragma once
-// analyse(simulation, variant) → TaskResult (paper Methods: Parameter Estimation, App. B–E; issue 6
-// items 3–6). A PreparedSimulation holds one simulation and, per distinct filter/window/basis, the
+// analyse(simulation, variant) → TaskResult (paper Methods: Parameter Estimation, App. B–E).
+// A PreparedSimulation holds one simulation and, per distinct filter/window/basis, the
 // assembled fit problem (inference::assemble: the 24 DWS regressor columns, the 24 true-rate
 // columns and the no-TTL readout through one TDI evaluation, band-passed and cropped, factorised
 // once) with its bias statistics and DWS correlations. A coefficient set, estimator or λ then

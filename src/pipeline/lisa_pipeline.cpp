@@ -26,10 +26,10 @@ double duration_of(const Scenario& s) {
   return it == s.end() ? 86400.0 : std::get<double>(it->second);
 }
 
-// Measured on this machine (docs/performance.md, "Whole task at the end of session 5": `ttlsim run`
-// on the nominal scenario, ESA orbits, CPU seconds on a quiet machine), per simulated day on one
+// Measured on the 2-core development machine (docs/performance.md, "Whole task": `ttlsim run` on
+// the nominal scenario, ESA orbits, CPU seconds on a quiet machine), per simulated day on one
 // core: closed loop + instrument + TDI inputs 14.5 s; assemble + solve 6.3 s; peak RSS 1.06 GB for
-// one day (bulk spectra included: 1.06 GB; two days 1.818 GB in session 4, linear in duration):
+// one day (bulk spectra included: 1.06 GB; two days 1.818 GB, linear in duration):
 // 1.1 GB per day covers both. One more coefficient set on an assembled fit: 0.020 s; the bulk spectra
 // (123 Welch ASDs) 4.4 s.
 constexpr double simulate_seconds_per_day = 14.5;

@@ -1,6 +1,6 @@
 #pragma once
 // What one task is given: the contract between the campaign runner and the pipeline
-// (DESIGN.md, "Simulation axes vs analysis axes"). The campaign resolves a scenario (a tree of
+// (docs/architecture.md, "One task"). The campaign resolves a scenario (a tree of
 // config keys, stored flat by dotted path), splits it into the simulation part and the analysis
 // part using the axis each key declares, and derives the keys that seed the random streams.
 //

@@ -72,7 +72,7 @@ struct DwsControlInputs {
 
 DwsControlInputs controller_combinations(const DwsReadout& r);
 
-// Standard deviation of white noise of one-sided ASD `asd` sampled at `fs` (DESIGN.md): asd·√(fs/2).
+// Standard deviation of white noise of one-sided ASD `asd` sampled at `fs`: asd·√(fs/2).
 double white_sigma(double asd, double fs);
 
 }  // namespace ttlsim::sensing

@@ -1,5 +1,5 @@
 #pragma once
-// A TDI combination as plain data (PyTDI's model; DESIGN.md "Models to learn from"):
+// A TDI combination as plain data (PyTDI's model):
 //   out(t) = Σ_terms factor · Ḋ_chain input(t),
 // built symbolically (sums, scalings, delays of combinations), then prepared once for a set of
 // delays and evaluated cheaply on any number of input sets.

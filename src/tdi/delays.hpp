@@ -1,5 +1,5 @@
 #pragma once
-// Delay operators on frequency data (paper: Methods: TDI; DESIGN.md Conventions: delays).
+// Delay operators on frequency data (paper: Methods: TDI; docs/architecture.md, Conventions).
 //
 // D_ij x(t) = x(t − τ_ij(t)): light received at i, emitted by j. On frequency data the derivative
 // of the delayed phase adds a Doppler factor: Ḋ_ij x(t) = (1 − τ̇_ij(t))·x(t − τ_ij(t)).

@@ -1,5 +1,5 @@
 #pragma once
-// TDI intermediate variables ξ and η (PHYSICS_NOTES "TDI (PyTDI conventions)"; paper: Methods:
+// TDI intermediate variables ξ and η (PyTDI conventions; paper: Methods:
 // TDI, the η̄_ij of Eq. def-tdi-operator). They remove the optical-bench (TMI − RFI) and the
 // adjacent-laser (RFI) noise, leaving one laser per spacecraft in every η:
 //   ξ_ij = ISI_ij + ½(RFI_ij − TMI_ij) + ½ Ḋ_ij(RFI_ji − TMI_ji)

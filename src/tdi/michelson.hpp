@@ -1,10 +1,10 @@
 #pragma once
 // Second-generation Michelson X, Y, Z (paper Eq. def-tdi-operator) and the orthogonal A, E, T.
 //   X = (1 − Ḋ121 − Ḋ12131 + Ḋ1312121)(η13 + Ḋ13 η31) − (1 − Ḋ131 − Ḋ13121 + Ḋ1213131)(η12 + Ḋ12 η21)
-// built from the factorised form (PHYSICS_NOTES): a1 = η12 + Ḋ12 η21, a2 = η13 + Ḋ13 η31,
+// built from the equivalent factorised form: a1 = η12 + Ḋ12 η21, a2 = η13 + Ḋ13 η31,
 // r1 = a1 + Ḋ121 a2, r2 = Ḋ131 a1 + a2, X = (Ḋ13121 − 1) r1 − (Ḋ12131 − 1) r2, which expands to
 // exactly the 16 terms above; Y, Z by the cyclic permutation 1→2→3→1. (Eq. def-tdix-ttl prints
-// −Ḋ1312121 and −Ḋ1213131: an erratum, see PHYSICS_NOTES.)
+// −Ḋ1312121 and −Ḋ1213131: an erratum, docs/physics-model.md "Paper errata".)
 #include <span>
 #include <vector>
 
