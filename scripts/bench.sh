@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs the benchmarks (issue 11) and writes one JSON summary: the whole-task benchmark
+# Runs the benchmarks and writes one JSON summary: the whole-task benchmark
 # (ttlsim-bench task) and the Google Benchmark kernels of bench/<module>/.
 #   scripts/bench.sh [--short] [--build DIR] [OUT.json]      (default: build, bench/results.json)
 # --short: a 300 s Keplerian task and only the list of each kernel's benchmarks (so CI checks that

@@ -2,7 +2,7 @@
 # The test command: install packages, configure, build, run every test (ctest), then the unit tests
 # again under AddressSanitizer + UndefinedBehaviorSanitizer (leak detection on; MPI tests carry the
 # label "mpi", not "unit", so Open MPI's own allocations are not reported). Exit code ≠ 0 if
-# anything fails. Measured on 2 cores (clean clone, packages already installed, 2026-12-13 session 5):
+# anything fails. Measured on 2 cores (clean clone, packages already installed):
 # 32.2 min in all — main pass 14.6 min (build 10, tests 4.4), sanitizer pass 17.6 min (build 14.4,
 # tests 3.2).
 #   TTLSIM_SKIP_SANITIZE=1  skip the sanitizer pass      TTLSIM_JOBS=N  parallel build jobs

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Why the Monte Carlo correlations of ĉ − c exceed (AᵀA)⁻¹, and what the pair phases can do (issue 7).
+"""Why the Monte Carlo correlations of ĉ − c exceed (AᵀA)⁻¹, and what the pair phases can do.
 
   maneuver_correlation.py TASK.h5 [--campaign RESULTS.h5] [--noise NOISE.h5] [--none TASK_NONE.h5]
 

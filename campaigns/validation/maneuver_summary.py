@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Issue 7 validation numbers from the maneuver campaigns (campaigns/validation/maneuver-*.toml).
+"""Maneuver validation numbers from the maneuver campaigns (campaigns/validation/maneuver-*.toml).
 
 Reads a results file (results-schema/ v1) with h5py and prints each quantity beside its target:
 

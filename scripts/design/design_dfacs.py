@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Design of the DFACS loops (paper Methods: Control and Actuation; the paper publishes no
-controller, PHYSICS_NOTES "Designing the DFACS loops" gives the route).
+controller; the route is in docs/physics-model/control.md).
 
 Writes
   * the [dfacs] section at the end of params/lisa.toml (between the BEGIN/END marker lines,
@@ -179,7 +179,7 @@ def main():
         sys.exit("design assumes a negative (destabilising) test-mass stiffness")
 
     designs = {
-        # type-4 loop: double integral action + lead, crossover 55 mHz (PHYSICS_NOTES route)
+        # type-4 loop: double integral action + lead, crossover 55 mHz
         "attitude": dict(fc=0.055, integrators=2, integrator_ratio=4.0, lead_ratio=20.0),
         # type-2 loop: lead + 2nd-order roll-off, low bandwidth (MOSA φ differential mode)
         "mosa": dict(fc=0.0022, lead_ratio=8.0, rolloff_ratio=6.0, rolloff_order=2, rolloff_damping=0.7),

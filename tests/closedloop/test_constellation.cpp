@@ -1,4 +1,4 @@
-// The constellation of three closed loops (issue 5 items 2–3): orbit sampling accuracy, the ADC
+// The constellation of three closed loops: orbit sampling accuracy, the ADC
 // output grid, seed determinism and block-split independence, per-spacecraft noise streams, the
 // DWS rate definitions, and noise-free settling of all three spacecraft on Keplerian orbits.
 #include <gtest/gtest.h>

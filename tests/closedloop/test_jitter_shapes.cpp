@@ -1,5 +1,5 @@
 // Integration check against the paper's Results: Jitter Shapes (Figs. jitters-state,
-// jitters-sensing) and the linear prediction of control/ (issue 5 Checks): a 1e5 s run of the three
+// jitters-sensing) and the linear prediction of control/: a 1e5 s run of the three
 // spacecraft on Keplerian orbits with every App. A noise and DWS readout 0.2 nrad/√Hz, 4 Hz ADC
 // outputs, Welch ASDs with Nuttall4 and N_avg = 5 (the paper's 'psd' tool settings); then a 2e4 s
 // run at zero DWS noise for the φ̇^dws degeneracy behind Exp. 1. Spectra are compared as averages

@@ -1,4 +1,4 @@
-// Maneuvers in the closed loop (issue 7; paper Results: Exp. 2, App. F): the schedule and fit window,
+// Maneuvers in the closed loop (paper Results: Exp. 2, App. F): the schedule and fit window,
 // the calibrated single-channel excitations (amplitude, leakage into the neighbour DWS channel), the
 // on/off times seen in the DWS output after the ADC delay, the thruster-limit report, the
 // decorrelation of the 24 TTL regressors by a type-1 maneuver, and the π/3 TTL rates of App. F.
@@ -309,7 +309,7 @@ TEST(Maneuver, StartsAndStopsAtTheConfiguredTimes) {
 // identically (Ḋ_ji α̇_ij in both), the other with the round trip 2L between them, so their normalised
 // Gram entry is (1 + cos 4πfL)/2 (0.33–0.49 at f1–f3) whatever the maneuver: checked against that.
 // What the maneuver removes is the correlation of the estimates, normalised (AᵀA)⁻¹ (white-residual
-// approximation): ≤ 0.45 for type 1 and type 2 (issue 7's bound for the Monte Carlo correlations of
+// approximation): ≤ 0.45 for type 1 and type 2 (the bound set for the Monte Carlo correlations of
 // Ĉ − C), against ≈ 1 for the same seed without the maneuver.
 struct GramResult {
   Eigen::MatrixXd gram, corr;

@@ -1,5 +1,5 @@
 // A noisy closed-loop run of one spacecraft (App. A noise levels, DWS 0.2 nrad/√Hz) against the
-// linear prediction of control/ built from the same matrices (issue 5: agreement within 20%).
+// linear prediction of control/ built from the same matrices (agreement within 20%).
 // 3e4 s at 16 Hz; Welch (Nuttall4, 4000 s segments); compared in log-spaced bands of 2–200 mHz so
 // the Welch scatter (~10% per bin) averages down.
 #include <gtest/gtest.h>
@@ -100,7 +100,7 @@ TEST(ClosedLoopNoise, SimulatedAsdsMatchLinearPrediction) {
   }
 }
 
-// Reference run (issue 11: optimisations must not change results beyond 1e-12 relative): a short
+// Reference run (optimisations must not change results beyond 1e-12 relative): a short
 // three-spacecraft SimProducts run, every App. A noise and the ADC, on Keplerian orbits, against
 // values stored from the implementation before the closed-loop speed work (commit "closedloop
 // reference run"). Per channel: the sum of squares over the run and one sample in the middle.

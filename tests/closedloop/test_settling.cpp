@@ -1,4 +1,4 @@
-// Noise-free closed loop on the non-linear plant (issue 5 checks): a perturbed initial state of each
+// Noise-free closed loop on the non-linear plant: a perturbed initial state of each
 // spacecraft settles on the target attitude despite the orbital-frame terms, and the
 // trajectory equals the linear closed loop the analysis of control/ builds from the same matrices.
 #include <gtest/gtest.h>
@@ -89,7 +89,7 @@ Late run(const PlantState& x0, const OrbitAt& orbit_at, const char* label) {
 }  // namespace
 
 TEST(ClosedLoopSettling, EveryAngleOfEverySpacecraftSettlesBelow1e12RadOnKeplerianOrbits) {
-  // Issue 5: noises off, 1 µrad in every angle, the three spacecraft on Keplerian orbits (O rotating
+  // Noises off, 1 µrad in every angle, the three spacecraft on Keplerian orbits (O rotating
   // at the orbital rate, breathing angle varying): all nine angles of each spacecraft, including the
   // MOSA θ_i and η_i held by the mount ([mosa] hinge_*), below 1e-12 rad after 2000 s.
   const orbits::KeplerianOrbits o;

@@ -63,7 +63,7 @@ TEST(LoopAnalysis, EveryClosedLoopPoleInsideUnitCircle) {
 TEST(LoopAnalysis, LinearLoopSettlesFrom1MicroradWithin2000s) {
   // Noise-free linear closed loop x[k+1] = A_cl x[k] from 1 µrad in Θ, H, Φ, φ1 and −1 µrad in φ2
   // (the MOSA common mode is conserved, see above, so it starts at zero): every angle below 1e-12 rad
-  // after 2000 s (issue 5 check, here on the linear model of the same matrices).
+  // after 2000 s (the settling check, here on the linear model of the same matrices).
   const LoopModel& m = setup().ang;
   const Eigen::MatrixXd A = closed_loop_matrix(m);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(A.rows());
@@ -168,7 +168,7 @@ TEST(LoopAnalysis, DwsOutputsShowReadoutPlateauAtHighFrequency) {
 
 TEST(LoopAnalysis, MimoPredictionEqualsScalarLoopFormula) {
   // Independent path: per axis, L = K(z)·z⁻¹·P(z) with the analytic ZOH of 1/(I s²),
-  // P(z) = T²(z+1)/(2I(z−1)²); θ = P/(1+L)·t_noise − L/(1+L)·w (PHYSICS_NOTES, DFACS loops).
+  // P(z) = T²(z+1)/(2I(z−1)²); θ = P/(1+L)·t_noise − L/(1+L)·w (docs/physics-model/control.md).
   const Models& s = setup();
   const LoopConfig& att = s.cfg.loop(LoopId::attitude);
   const std::array<double, 3> inertia = {s.par.sc_inertia(0, 0), s.par.sc_inertia(1, 1),

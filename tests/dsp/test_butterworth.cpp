@@ -162,7 +162,7 @@ TEST(SosFilter, SteadyStateInitialConditions) {
 
 TEST(SosFilter, PadlenAndShortSignal) {
   const Sos bp = butterworth(5, BandType::bandpass, {15e-3, 70e-3}, 4.0);
-  EXPECT_EQ(sosfiltfilt_padlen(bp), 33u);  // PHYSICS_NOTES: 3 * (2 * 5 + 1)
+  EXPECT_EQ(sosfiltfilt_padlen(bp), 33u);  // scipy's sosfiltfilt: 3 * (2 * 5 + 1)
   const Sos lp = butterworth(3, BandType::lowpass, {0.2}, 1.0);
   EXPECT_EQ(sosfiltfilt_padlen(lp), 3u * (2 * 2 + 1 - 1));  // one first-order section
   std::vector<double> x(33, 1.0);

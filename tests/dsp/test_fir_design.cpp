@@ -1,5 +1,5 @@
 // Kaiser FIR design against scipy (kaiserord + firwin golden taps) and the ADC design numbers of
-// PHYSICS_NOTES (145 taps, beta ~ 25.5, 4.5 s delay at 16 Hz).
+// LISA Instrument (145 taps, beta ~ 25.5, 4.5 s delay at 16 Hz).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -29,7 +29,7 @@ double max_error_on(const Shifted& r, std::span<const double> s, auto f) {
   return e;
 }
 
-// Issue 2: order 31, f/fs = 0.05, fractional shift: error ≤ 1e-9.
+// Order 31, f/fs = 0.05, fractional shift: error ≤ 1e-9.
 TEST(Lagrange, Order31SinusoidConstantShift) {
   const double f0 = 0.05 * fs;
   auto sine = [&](double t) { return std::sin(2 * std::numbers::pi * f0 * t + 0.3); };

@@ -1,6 +1,6 @@
 // Fast-path RKF45 against the ARKODE reference over one day (86400 s, 1 382 400 steps at 16 Hz) for
-// one spacecraft under the representative loop: agreement ≤ 1e-12 relative per state block
-// (issue 4). Runs as its own ctest with the integration label (~10 s in Release).
+// one spacecraft under the representative loop: agreement ≤ 1e-12 relative per state block.
+// Runs as its own ctest with the integration label (~10 s in Release).
 #include <gtest/gtest.h>
 
 #include <cstdio>

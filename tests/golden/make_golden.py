@@ -113,7 +113,7 @@ def welch_goldens():
 
 def kaiser_goldens():
     cases = [
-        ("adc", 240.0, 1.1, 2.9, 16.0),  # the ADC default (PHYSICS_NOTES: 145 taps, beta ~ 25.5)
+        ("adc", 240.0, 1.1, 2.9, 16.0),  # the ADC default (LISA Instrument: 145 taps, beta ~ 25.5)
         ("mild", 60.0, 0.2, 0.3, 1.0),
         ("even", 40.0, 1.0, 1.6, 4.0),
     ]

@@ -33,8 +33,8 @@ TEST(BiasK, WhiteSeriesReduceToRatios) {
   EXPECT_DOUBLE_EQ(k.phi[1], 3.0 / 48);
   EXPECT_DOUBLE_EQ(k.phi[2], 13.0 / 152);
   EXPECT_DOUBLE_EQ(k.phi[3], 13.0 / 160);
-  // MOSA φ far below the readout noise and no spacecraft Φ: K_φ1 → +1/4 (PHYSICS_NOTES: the paper
-  // prints −0.25); no noise: every K = 0.
+  // MOSA φ far below the readout noise and no spacecraft Φ: K_φ1 → +1/4 (the paper
+  // prints −0.25: docs/physics-model.md, "Paper errata"); no noise: every K = 0.
   JitterStats q = j;
   q.phi = white(1e-12);
   q.phi_sc = white(0);

@@ -214,7 +214,7 @@ TEST(Estimators, ReuseIdentity) {
 }
 
 TEST(Estimators, HeuristicLambda) {
-  // max(n/0.2 nrad/√Hz, 1/8)·λ̄ (PHYSICS_NOTES errata: max, not min).
+  // max(n/0.2 nrad/√Hz, 1/8)·λ̄ (docs/physics-model.md "Paper errata": max, not min).
   EXPECT_DOUBLE_EQ(heuristic_lambda(0.2e-9), 1.64e-10);
   EXPECT_DOUBLE_EQ(heuristic_lambda(0.1e-9), 0.82e-10);
   EXPECT_DOUBLE_EQ(heuristic_lambda(0.0), 1.64e-10 / 8);

@@ -1,4 +1,4 @@
-// The interferometry chain of issue 3 end to end: instrument noises at 16 Hz on Keplerian orbits,
+// The interferometry chain end to end: instrument noises at 16 Hz on Keplerian orbits,
 // ADC to 4 Hz, second-generation TDI X. Checks: laser noise is suppressed far below the OMS noise
 // in the TTL band (and the check fails when the Doppler factor is dropped), and the OMS and
 // test-mass noises in X follow the analytic second-generation TDI noise (Babak et al. 2021).
@@ -51,7 +51,8 @@ NoiseSwitches only(bool laser, bool isi, bool tm) {
   return NoiseSwitches{laser, isi, false, false, false, tm};
 }
 
-// Analytic second-generation X PSD (PHYSICS_NOTES): 64 sin²(ωL) sin²(2ωL)[S_oms + (3 + cos 2ωL) S_acc].
+// Analytic second-generation X PSD (Babak et al. 2021, LISA-LCST-SGS-TN-001): 64 sin²(ωL) sin²(2ωL)[S_oms +
+// (3 + cos 2ωL) S_acc].
 double x2_analytic(double f, double L_over_c, double s_oms, double s_acc) {
   const double wl = 2.0 * constants::pi * f * L_over_c;
   return 64.0 * std::pow(std::sin(wl) * std::sin(2.0 * wl), 2) * (s_oms + (3.0 + std::cos(2.0 * wl)) * s_acc);

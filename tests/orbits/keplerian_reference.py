@@ -2,7 +2,7 @@
 """Independent Keplerian orbits (numpy + scipy) written as a LISA Orbits v2 layout file.
 
 test_lisa_orbits_file.cpp runs this and compares ttlsim's KeplerianOrbits and LisaOrbitsFile
-reader with it. Formulas from PHYSICS_NOTES "Orbits"; light travel times by scipy's brentq on the
+reader with it. Formulas of the LISA Orbits KeplerianOrbits model; light travel times by scipy's brentq on the
 light cone, their derivatives by central differences of that root (not by ttlsim's formula).
 
   keplerian_reference.py OUT.h5 [T0 DT SIZE]

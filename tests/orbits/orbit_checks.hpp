@@ -1,5 +1,5 @@
 #pragma once
-// Checks shared by the orbit tests (issue 3, orbit checks): every one compares the orbits with a
+// Checks shared by the orbit tests: every one compares the orbits with a
 // relation computed here from positions/velocities only, not with the code path under test.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Keplerian orbits (issue 3 orbit checks; PHYSICS_NOTES "Orbits").
+// Keplerian orbits (the LISA Orbits KeplerianOrbits model; docs/physics-model/orbits.md).
 #include <gtest/gtest.h>
 
 #include "orbit_checks.hpp"

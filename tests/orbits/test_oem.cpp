@@ -1,4 +1,4 @@
-// ESA trailing orbits from the CCSDS OEM files (issue 3 orbit checks; paper App. A and App. G).
+// ESA trailing orbits from the CCSDS OEM files (paper App. A and App. G).
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Issue 6 check: through the whole instrument path (TTL injected in the BeatnoteSimulator's slots at
+// Through the whole instrument path (TTL injected in the BeatnoteSimulator's slots at
 // 16 Hz, ADC, ξ/η, second-generation TDI, band-pass, LS) with a noise-free readout and
 // well-conditioned synthetic angle rates, Ĉ = +C to ≤ 1e-6 relative; the fit is unchanged in the
 // A, E, T basis (the paper's invariance).

@@ -1,4 +1,4 @@
-// Issue 6 checks on the real closed loop (short runs, Keplerian orbits): seed determinism, reuse
+// Checks on the real closed loop (short runs, Keplerian orbits): seed determinism, reuse
 // (S_0 + A_true·C after TDI) against a run that bakes C into the beatnotes through the instrument's
 // TTL slots, and the TTL subtraction with the true coefficients restoring the no-TTL readout.
 #include <gtest/gtest.h>
@@ -95,7 +95,7 @@ class BakedVersusReuse : public ::testing::Test {
   static inline std::unique_ptr<PreparedSimulation> plain_, baked_, baked_rx_;
 };
 
-// Issue 6: reuse agrees with a run that bakes C into the readout to 1e-9 relative in Ĉ — for the Rx
+// Reuse agrees with a run that bakes C into the readout to 1e-9 relative in Ĉ — for the Rx
 // terms alone (the same linear operation on both paths) and for all 24 (Tx delayed at 16 Hz in the
 // instrument, at 4 Hz by TDI's Ḋ_ij in the reuse model).
 TEST_F(BakedVersusReuse, RxTermsAgree) { EXPECT_LE(reuse_vs_baked(c_rx_, *baked_rx_), 1e-9); }

@@ -1,5 +1,5 @@
 // Symbolic checks: chain notation, the factorised X equals the paper's Eq. def-tdi-operator term
-// by term, Y and Z are its cyclic permutations, ξ/η are the combinations of PHYSICS_NOTES.
+// by term, Y and Z are its cyclic permutations, ξ/η are the PyTDI combinations.
 #include <gtest/gtest.h>
 
 #include <string>

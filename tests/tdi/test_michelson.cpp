@@ -86,7 +86,7 @@ double transfer_error(const PerMosa<double>& tau, double f) {
   return worst;
 }
 
-// Issue 3: static equal-arm constellation, sinusoid in one link: analytic transfer within 1e-6.
+// Static equal-arm constellation, sinusoid in one link: analytic transfer within 1e-6.
 TEST(Michelson, EqualArmTransferFunction) {
   PerMosa<double> tau;
   for (Mosa m : all_mosas) tau[m] = 2.5e9 / 299792458.0;
