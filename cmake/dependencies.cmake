@@ -33,7 +33,7 @@ if(TTLSIM_BUILD_BENCH)
 endif()
 
 # Warnings and (optionally) sanitizers for our own targets only. No -ffast-math, no -march=native:
-# results must be bit-reproducible on one build (DESIGN.md, Conventions).
+# results must be bit-reproducible on one build (docs/architecture.md, keys and determinism).
 add_library(ttlsim_options INTERFACE)
 # -ffp-contract=off: GCC contracts a*b + c into FMA (its default -ffp-contract=fast) wherever the target
 # has FMA, i.e. inside target_clones("avx512f"), so results would depend on whether the machine has

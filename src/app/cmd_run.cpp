@@ -1,4 +1,4 @@
-// `ttlsim run`: one task end to end (issue 6 item 7) — closed loop, instrument, TDI, fit — on one
+// `ttlsim run`: one task end to end — closed loop, instrument, TDI, fit — on one
 // scenario file and seed, without MPI. The task is resolved exactly as a campaign resolves it
 // (campaign::single_task), so `--campaign-seed S --seed N` reproduces task N of a campaign with
 // seed S. --json prints one JSON object on one line on stdout; logs and progress go to stderr.

@@ -1,6 +1,6 @@
 #pragma once
 // Bulk per-task arrays (spectra, time series; storage.spectra_seeds / timeseries_seeds) never pass
-// through rank 0 (DESIGN.md, Campaign runner; docs/scaling.md): the worker that computed a task
+// through rank 0 (docs/architecture.md, durability; docs/scaling.md): the worker that computed a task
 // writes them into the task's own HDF5 file <results>.bulk/<task key>.h5 (written to a .tmp name,
 // fsync'd, renamed), before it reports the task. The journal records only the file name, and the
 // results file links each task's groups in as HDF5 external links spectra/<task id> and

@@ -1,6 +1,6 @@
 #pragma once
 // The files and folders a campaign writes beside its results file (docs/campaign-spec.md,
-// "Output files"), checked before any work: RESULTS, RESULTS.tmp, .journal, .lock (files) and
+// "Checks before anything runs"), checked before any work: RESULTS, RESULTS.tmp, .journal, .lock (files) and
 // RESULTS.bulk/, RESULTS.logs/ (folders).
 #include <string>
 

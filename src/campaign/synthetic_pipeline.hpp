@@ -1,11 +1,11 @@
 #pragma once
 // TEST DOUBLE — not physics. A deterministic stand-in for the simulate/analyse pipeline so the
-// campaign runner (scheduling, keys, failure isolation, resume, results file) can be tested
-// before the physics exists. It draws a random regressor matrix A (n × 24) and a noise vector
+// campaign runner (scheduling, keys, failure isolation, resume, results file) can be tested in
+// seconds. It draws a random regressor matrix A (n × 24) and a noise vector
 // from Philox streams keyed by the noise key, builds y = A·c + σ·e with c from the analysis
-// variant (equal level, or uniform in [−level, level] from a stream keyed by the variant key),
+// variant (equal level, or uniform in [−level, level] from a stream keyed by the truth key),
 // and fits c by least squares or Tikhonov. Its numbers mean nothing physically; its keys mirror
-// the one-task issue's names (duration, dws_noise, maneuver.*, ttl.*, estimators) plus test-only
+// the LISA pipeline's names (duration, dws_noise, maneuver.*, ttl.*, estimators) plus test-only
 // keys under synthetic.* to sleep, throw or produce NaN on request. Asked for bulk outputs, it
 // returns the spectrum synthetic/s0 (periodogram of σ·e) and the series synthetic/s0 and
 // synthetic/y, sampled at samples/duration.

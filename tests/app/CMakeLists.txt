@@ -1,4 +1,4 @@
-# Command-line tests: each runs the built ttlsim binary (tests of `ttlsim psd`, issue 2 item 6).
+# Command-line tests: each runs the built ttlsim binary.
 add_executable(psd_cli_tool psd_cli_tool.cpp)
 target_link_libraries(psd_cli_tool PRIVATE ttlsim::core ttlsim::io ttlsim_options)
 

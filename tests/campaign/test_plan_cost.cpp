@@ -21,7 +21,7 @@ double unit_cost(const campaign::Plan& p, std::size_t unit) { return p.units.at(
 }  // namespace
 
 TEST(PlanCost, TtlLevelSweepCostsAboutOneSimulationPerSeed) {
-  // Issue 11 item 3: 8 TTL levels × 3 estimators on one simulation per seed.
+  // 8 TTL levels × 3 estimators on one simulation per seed.
   const auto one = plan_of(
       "[base]\nduration = 86400\nestimators = [\"ls\", \"tikhonov-heuristic\", \"tikhonov-fixed\"]\n");
   const auto sweep = plan_of(

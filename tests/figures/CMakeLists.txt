@@ -1,4 +1,4 @@
-# CI smoke run of the paper figures (issue 10): the campaigns/paper/smoke/ campaigns through
+# CI smoke run of the paper figures: the campaigns/paper/smoke/ campaigns through
 # `ttlsim campaign run`, then scripts/make_figures.py and scripts/reproduction_report.py.
 add_test(NAME figures_smoke
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/smoke.sh $<TARGET_FILE:ttlsim> ${PROJECT_SOURCE_DIR}
