@@ -41,14 +41,20 @@ std::string table_text(const toml::table& t) {
   std::map<std::string, std::string> sorted;
   for (const auto& [k, v] : t) sorted[std::string(k.str())] = value_text(v);
   std::string out = "{";
-  for (const auto& [k, v] : sorted) out += (out.size() > 1 ? "," : "") + k + "=" + v;
+  for (const auto& [k, v] : sorted) {
+    if (out.size() > 1) out += ',';
+    out += k + "=" + v;
+  }
   return out + "}";
 }
 
 std::string value_text(const toml::node& n) {
   if (const auto* a = n.as_array()) {
     std::string out = "[";
-    for (std::size_t i = 0; i < a->size(); ++i) out += (i ? "," : "") + value_text(*a->get(i));
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      if (i) out += ',';
+      out += value_text(*a->get(i));
+    }
     return out + "]";
   }
   if (const auto* t = n.as_table()) return table_text(*t);

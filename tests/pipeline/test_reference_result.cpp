@@ -10,10 +10,10 @@
 // values must be the one tests/golden/pipeline/result_versions.txt registers for that version — so
 // results cannot change without a new result_version (a new line there, never an edited one).
 //
-// Regenerate (only when results change on purpose, in a commit of its own that says why):
-//   TTLSIM_WRITE_REFERENCE=tests/golden/pipeline/reference_task.txt \
-//     TTLSIM_SOURCE_DIR=$PWD build/tests/pipeline/test_pipeline_reference_result
-// then add the printed `result_version digest` line to result_versions.txt.
+// Regenerate (only when results change on purpose, in a commit of its own that says why), from the
+// source tree, with TTLSIM_WRITE_REFERENCE=tests/golden/pipeline/reference_task.txt and
+// TTLSIM_SOURCE_DIR=$PWD set, by running build/tests/pipeline/test_pipeline_reference_result; then
+// add the printed `result_version digest` line to result_versions.txt.
 #include <gtest/gtest.h>
 
 #include <cmath>
