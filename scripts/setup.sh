@@ -5,7 +5,7 @@ PKGS=(
   build-essential cmake pkg-config git clang-format
   libeigen3-dev libopenmpi-dev openmpi-bin libhdf5-openmpi-dev hdf5-tools
   libsundials-dev libcli11-dev libspdlog-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev
-  librandom123-dev libtomlplusplus-dev libfftw3-dev nlohmann-json3-dev
+  librandom123-dev libtomlplusplus-dev libfftw3-dev nlohmann-json3-dev libssl-dev
   python3-numpy python3-scipy python3-matplotlib python3-h5py
   slurm-wlm munge libpmix-dev
 )

@@ -1,7 +1,6 @@
 #pragma once
-// SHA-256 (FIPS 180-4), implemented here so that task and noise keys are fully specified and do
-// not depend on a library's version. Used for the campaign's keys, never for security.
-#include <cstdint>
+// SHA-256 (FIPS 180-4) from OpenSSL's libcrypto: a standard digest, so task and noise keys are
+// fully specified by the message alone. Used for the campaign's keys, never for security.
 #include <string_view>
 
 #include "pipeline/task_spec.hpp"
