@@ -10,7 +10,11 @@ endfunction()
 
 # ttlsim_test(NAME <n> SOURCES <files...> DEPS <targets...> [LABELS unit|integration|mpi|slurm|figures]
 #             [TIMEOUT seconds])
-#   One GoogleTest executable = one ctest entry with a label and a timeout (default 120 s).
+#   The test files of one folder tests/<m>/ build one GoogleTest executable test_<m> (unity build:
+#   its sources are compiled a few at a time, so gtest, Eigen and our headers are parsed once per
+#   batch, not once per file). Each call adds its SOURCES and DEPS to that executable and one ctest
+#   entry <n> that runs the test suites defined in SOURCES (--gtest_filter), with a label and a
+#   timeout (default 120 s). A suite may therefore live in one file of the folder only.
 function(ttlsim_test)
   cmake_parse_arguments(ARG "" "NAME;TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
   if(NOT ARG_TIMEOUT)
@@ -19,12 +23,44 @@ function(ttlsim_test)
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
-  add_executable(test_${ARG_NAME} ${ARG_SOURCES})
-  target_include_directories(test_${ARG_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  target_link_libraries(test_${ARG_NAME} PRIVATE ${ARG_DEPS} GTest::gtest_main ttlsim_options)
-  add_test(NAME ${ARG_NAME} COMMAND test_${ARG_NAME})
+  get_filename_component(folder ${CMAKE_CURRENT_SOURCE_DIR} NAME)
+  set(exe test_${folder})
+  if(NOT TARGET ${exe})
+    add_executable(${exe})
+    target_include_directories(${exe} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+    target_link_libraries(${exe} PRIVATE GTest::gtest_main ttlsim_options)
+    set_target_properties(${exe} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  endif()
+  target_sources(${exe} PRIVATE ${ARG_SOURCES})
+  target_link_libraries(${exe} PRIVATE ${ARG_DEPS})
+
+  # The suites of SOURCES: TEST(Suite, Name) and TEST_F(Fixture, Name).
+  set(filter "")
+  foreach(src IN LISTS ARG_SOURCES)
+    get_filename_component(path ${src} ABSOLUTE)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${path})
+    file(READ ${path} text)
+    string(REGEX MATCHALL "\nTEST(_F)?\\( *[A-Za-z0-9_]+" heads "${text}")
+    foreach(head IN LISTS heads)
+      string(REGEX REPLACE ".*\\( *" "" suite "${head}")
+      get_property(owner DIRECTORY PROPERTY TTLSIM_SUITE_${suite})
+      if(owner AND NOT owner STREQUAL ${ARG_NAME})
+        message(FATAL_ERROR "${path}: test suite ${suite} is also in ctest entry ${owner}; "
+                            "suites of tests/${folder}/ must be unique per file")
+      endif()
+      set_property(DIRECTORY PROPERTY TTLSIM_SUITE_${suite} ${ARG_NAME})
+      list(APPEND filter "${suite}.*")
+    endforeach()
+  endforeach()
+  list(REMOVE_DUPLICATES filter)
+  if(NOT filter)
+    message(FATAL_ERROR "ttlsim_test(${ARG_NAME}): no TEST or TEST_F at the start of a line in ${ARG_SOURCES}")
+  endif()
+  list(JOIN filter ":" filter)
+
+  add_test(NAME ${ARG_NAME} COMMAND ${exe} --gtest_filter=${filter})
   if("unit" IN_LIST ARG_LABELS)
-    set_property(GLOBAL APPEND PROPERTY TTLSIM_UNIT_TEST_TARGETS test_${ARG_NAME})
+    set_property(GLOBAL APPEND PROPERTY TTLSIM_UNIT_TEST_TARGETS ${exe})
   endif()
   set_tests_properties(${ARG_NAME} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
     ENVIRONMENT "TTLSIM_SHARED_DIR=${TTLSIM_SHARED_DIR};TTLSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")

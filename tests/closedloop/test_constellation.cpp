@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "dsp/welch.hpp"
 #include "instrument/beatnote_simulator.hpp"
+#include "lisa_constellation.hpp"
 #include "orbits/keplerian_orbits.hpp"
 #include "support/shared_data.hpp"
 
@@ -21,16 +22,7 @@ using closedloop::SimProducts;
 
 namespace {
 
-std::filesystem::path params_file() { return ttlsim::testing::source_dir() / "params/lisa.toml"; }
-
-ConstellationConfig config(std::uint64_t seed) {
-  ConstellationConfig c;
-  c.params = load_parameters(params_file());
-  c.dfacs = control::load_dfacs(params_file());
-  c.key = NoiseKey{seed, 7};
-  c.adc_taps = instrument::default_adc_taps(16.0);
-  return c;
-}
+ConstellationConfig config(std::uint64_t seed) { return ttlsim::testing::lisa_constellation({seed, 7}); }
 
 TimeGrid grid(double duration) {
   return TimeGrid::from_rate(0.0, 16.0, static_cast<std::size_t>(duration * 16.0));

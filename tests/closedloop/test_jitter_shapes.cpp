@@ -17,6 +17,7 @@
 #include "dsp/sos_filter.hpp"
 #include "dsp/welch.hpp"
 #include "instrument/beatnote_simulator.hpp"
+#include "lisa_constellation.hpp"
 #include "orbits/keplerian_orbits.hpp"
 #include "support/shared_data.hpp"
 
@@ -24,15 +25,8 @@ using namespace ttlsim;
 
 namespace {
 
-std::filesystem::path params_file() { return ttlsim::testing::source_dir() / "params/lisa.toml"; }
-
-closedloop::ConstellationConfig config(std::uint64_t seed) {
-  closedloop::ConstellationConfig c;
-  c.params = load_parameters(params_file());
-  c.dfacs = control::load_dfacs(params_file());
-  c.key = NoiseKey{seed, 1};
-  c.adc_taps = instrument::default_adc_taps(16.0);
-  return c;
+closedloop::ConstellationConfig jitter_config(std::uint64_t seed) {
+  return ttlsim::testing::lisa_constellation({seed, 1});
 }
 
 struct Asd {
@@ -84,7 +78,7 @@ class JitterShapes : public ::testing::Test {
   static void SetUpTestSuite() {
     const orbits::KeplerianOrbits o;
     products_ = new closedloop::SimProducts(closedloop::simulate_constellation(
-        o, TimeGrid::from_rate(0.0, 16.0, static_cast<std::size_t>(1e5 * 16)), config(20261213)));
+        o, TimeGrid::from_rate(0.0, 16.0, static_cast<std::size_t>(1e5 * 16)), jitter_config(20261213)));
   }
   static void TearDownTestSuite() { delete products_; }
   static const Asd& spectrum(const std::string& name) {
@@ -130,8 +124,9 @@ TEST_F(JitterShapes, SpacecraftAngles) {
 // spacecraft are three independent realisations of the same loop, so their PSDs are averaged
 // (at N_avg = 5 the lowest band, 0.5–0.9 mHz, holds ~9 bins and one realisation scatters by ±13%).
 TEST_F(JitterShapes, LinearPrediction) {
-  const control::DfacsConfig cfg = control::load_dfacs(params_file());
-  const control::LoopModel m = control::angular_model(cfg, control::load_analysis_parameters(params_file()));
+  const control::DfacsConfig cfg = control::load_dfacs(ttlsim::testing::shipped_params());
+  const control::LoopModel m =
+      control::angular_model(cfg, control::load_analysis_parameters(ttlsim::testing::shipped_params()));
   const std::vector<std::pair<std::string, std::string>> columns = {
       {"theta", "theta"},        {"eta", "eta"},          {"phi", "phi"},
       {"mosa_phi", "mosa1_phi"}, {"dws_eta", "dws_eta1"}, {"dws_phi", "dws_phi1"}};
@@ -240,7 +235,7 @@ TEST_F(JitterShapes, DwsOutputs) {
 // spacecraft are the same signal (spacecraft Φ dominates MOSA φ by ≥ 100×): correlation ≥ 0.999.
 TEST(JitterShapesNoDwsNoise, PhiRatesOfOneSpacecraftCorrelate) {
   const orbits::KeplerianOrbits o;
-  closedloop::ConstellationConfig c = config(99);
+  closedloop::ConstellationConfig c = jitter_config(99);
   c.params.sensing.dws_eta = c.params.sensing.dws_phi = 0.0;
   const closedloop::SimProducts p = closedloop::simulate_constellation(
       o, TimeGrid::from_rate(0.0, 16.0, static_cast<std::size_t>(2e4 * 16)), c);

@@ -22,6 +22,7 @@
 #include "inference/filtering.hpp"
 #include "inference/regressors.hpp"
 #include "instrument/beatnote_simulator.hpp"
+#include "lisa_constellation.hpp"
 #include "orbits/keplerian_orbits.hpp"
 #include "support/shared_data.hpp"
 
@@ -35,15 +36,9 @@ namespace {
 constexpr double pi = constants::pi;
 constexpr double fs_out = 4.0;
 
-std::filesystem::path params_file() { return ttlsim::testing::source_dir() / "params/lisa.toml"; }
-
-ConstellationConfig config(std::uint64_t seed, bool noise = true) {
-  ConstellationConfig c;
-  c.params = load_parameters(params_file());
-  c.dfacs = control::load_dfacs(params_file());
-  c.key = NoiseKey{seed, 11};
+ConstellationConfig maneuver_config(std::uint64_t seed, bool noise = true) {
+  ConstellationConfig c = ttlsim::testing::lisa_constellation({seed, 11});
   c.noise = noise;
-  c.adc_taps = instrument::default_adc_taps(16.0);
   return c;
 }
 
@@ -163,7 +158,7 @@ TEST(Maneuver, ScheduleAndFitWindow) {
 // 40 mHz; the paper rounds to 50). Nominal η maneuver at f1: Θ = √3·100 nrad → 81% of the limit.
 TEST(Maneuver, ThrusterLimitReport) {
   EXPECT_NEAR(closedloop::maneuver_rate_limit(0.04), 2.0 * pi * 0.4e-9 / 0.04, 1e-20);
-  const ConstellationConfig cc = config(1);
+  const ConstellationConfig cc = maneuver_config(1);
   const closedloop::ManeuverGenerator g(single(Mosa::m12, false, 100.0), cc.dfacs, cc.params);
   const auto& r = g.thruster_report();
   double theta = 0.0, h = 0.0;
@@ -193,7 +188,7 @@ TEST(Maneuver, ThrusterLimitReport) {
 
 // η12 alone (Exp. 2): H = 100 nrad, η12^dws = √3·100 nrad, the neighbour η13^dws strongly suppressed.
 TEST(Maneuver, SingleEtaAmplitudeAndLeakage) {
-  ConstellationConfig c = config(3);
+  ConstellationConfig c = maneuver_config(3);
   c.maneuver = single(Mosa::m12, false, 800.0);
   const SimProducts p = run(c, 1700.0);
   const double f = c.maneuver.frequency;
@@ -219,7 +214,7 @@ TEST(Maneuver, SingleEtaAmplitudeAndLeakage) {
 
 // φ13 alone (right MOSA): MOSA differential −a, spacecraft Φ = a/2; φ12^dws suppressed.
 TEST(Maneuver, SinglePhiLeakage) {
-  ConstellationConfig c = config(4);
+  ConstellationConfig c = maneuver_config(4);
   c.maneuver = single(Mosa::m13, true, 800.0);
   c.maneuver.frequency = closedloop::maneuver_f3;
   const SimProducts p = run(c, 1700.0);
@@ -262,7 +257,7 @@ double envelope_delay(const ConstellationConfig& c, const Eigen::Vector4cd& r, d
 // default 30 s the envelope's band reaches the carrier and its delay is no longer a group delay:
 // measured +3.8 s at the rise, +9.5 s at the fall against 8.0 s).
 TEST(Maneuver, StartsAndStopsAtTheConfiguredTimes) {
-  ConstellationConfig c = config(5, false);
+  ConstellationConfig c = maneuver_config(5, false);
   const SimProducts ref = run(c, 1400.0);
   c.maneuver = single(Mosa::m12, false, 500.0);
   c.maneuver.ramp = 120.0;  // an envelope slow against the loop, so that its delay is the group delay
@@ -362,7 +357,7 @@ double max_off_diagonal(const Eigen::MatrixXd& G, Eigen::Index* wi = nullptr, Ei
 }
 
 TEST(Maneuver, FullManeuversDecorrelateTheEstimates) {
-  ConstellationConfig c = config(6);
+  ConstellationConfig c = maneuver_config(6);
   c.maneuver.type = ManeuverConfig::Type::type1;
   c.maneuver.start = 1000.0;
   const auto window = closedloop::maneuver_fit_window(c.maneuver, 4.5);
@@ -405,7 +400,7 @@ TEST(Maneuver, FullManeuversDecorrelateTheEstimates) {
 // App. F: the π/3 rates exist only when asked for, and equal the first-order DWS rates with
 // φ_b/2 = ±π/6 from the state rates (Eqs. dws-approx-eta1/2-equal, phi1/2).
 TEST(Maneuver, Pi3TtlRates) {
-  ConstellationConfig c = config(7);
+  ConstellationConfig c = maneuver_config(7);
   c.maneuver = single(Mosa::m12, false, 200.0);
   EXPECT_EQ(run(c, 400.0).find("mosa_eta_rate_pi3/12"), nullptr);
   c.pi3_ttl_rates = true;

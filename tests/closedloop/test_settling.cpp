@@ -21,8 +21,6 @@ using dynamics::Vec3;
 
 namespace {
 
-std::filesystem::path params_file() { return ttlsim::testing::source_dir() / "params/lisa.toml"; }
-
 // A rotating orbital frame (yearly rate, slightly tilted and wobbling) and a breathing angle
 // moving by ±0.5° per day: every orbital-frame term of Eq. (eom-sc-attitude) is non-zero.
 dynamics::OrbitInput orbit(double t) {
@@ -64,8 +62,8 @@ struct Late {
 // Runs 2600 s from x0 with the orbital input orbit(t) and returns the largest values in 2000–2600 s.
 template <class OrbitAt>
 Late run(const PlantState& x0, const OrbitAt& orbit_at, const char* label) {
-  const Parameters p = load_parameters(params_file());
-  closedloop::SpacecraftLoop loop(p.plant, control::load_dfacs(params_file()));
+  const Parameters p = load_parameters(ttlsim::testing::shipped_params());
+  closedloop::SpacecraftLoop loop(p.plant, control::load_dfacs(ttlsim::testing::shipped_params()));
   loop.reset(x0);
   Late l;
   const int n_settle = 2000 * 16, n_total = 2600 * 16;
@@ -117,11 +115,11 @@ TEST(ClosedLoopSettling, WithoutTheMountTheFreeMosaModesDoNotSettle) {
   // free, as the paper's Eq. eom-mosa-attitude has them), the transient in the rotating frame leaves
   // θ_i, η_i drifting ([T_HB T_BO T_OJ ω_O/J] × [I_mo ω_H/B]), and the common mode c = (φ1 + φ2)/2,
   // seen by the DWS only as Φ + c and not actuated by t_H1 = −t_H2, is kept: Φ ends at −c.
-  Parameters p = load_parameters(params_file());
+  Parameters p = load_parameters(ttlsim::testing::shipped_params());
   auto& m = p.plant.mosa;
   m.hinge_stiffness_theta = m.hinge_stiffness_eta = m.hinge_stiffness_phi_common = 0.0;
   m.hinge_damping_theta = m.hinge_damping_eta = m.hinge_damping_phi_common = 0.0;
-  closedloop::SpacecraftLoop loop(p.plant, control::load_dfacs(params_file()));
+  closedloop::SpacecraftLoop loop(p.plant, control::load_dfacs(ttlsim::testing::shipped_params()));
   loop.reset(perturbed());
   for (int k = 0; k < 2600 * 16; ++k) loop.step(orbit(loop.time()));
   const PlantState& x = loop.state();
@@ -138,11 +136,12 @@ TEST(ClosedLoopSettling, NonLinearTrajectoryEqualsLinearModel) {
   // Static orbital frame and φ_b = π/3: the non-linear closed loop from a 1 µrad perturbation must
   // follow x[k+1] = A_cl x[k] of control::closed_loop_matrix (same [dfacs] matrices, ZOH plant,
   // one-sample delay) up to second-order terms (~1e-6 relative at 1 µrad).
-  const Parameters p = load_parameters(params_file());
-  const control::DfacsConfig cfg = control::load_dfacs(params_file());
+  const Parameters p = load_parameters(ttlsim::testing::shipped_params());
+  const control::DfacsConfig cfg = control::load_dfacs(ttlsim::testing::shipped_params());
   closedloop::SpacecraftLoop loop(p.plant, cfg);
   loop.reset(linear_perturbation());
-  const control::LoopModel m = control::angular_model(cfg, control::load_analysis_parameters(params_file()));
+  const control::LoopModel m =
+      control::angular_model(cfg, control::load_analysis_parameters(ttlsim::testing::shipped_params()));
   const Eigen::MatrixXd A = control::closed_loop_matrix(m);
   Eigen::VectorXd z = Eigen::VectorXd::Zero(A.rows());
   z(0) = z(1) = z(2) = 1e-6;  // Θ, H, Φ

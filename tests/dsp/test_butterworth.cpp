@@ -19,10 +19,6 @@ namespace {
 
 using ttlsim::testing::column;
 
-std::vector<std::vector<double>> read_rows(const std::string& name) {
-  return ttlsim::testing::golden_rows("dsp", name);
-}
-
 double rel_rms(const std::vector<double>& got, const std::vector<double>& want) {
   EXPECT_EQ(got.size(), want.size());
   double num = 0.0, den = 0.0;
@@ -67,7 +63,7 @@ TEST(Butterworth, GoldenDesignsCoverOrdersOneToEight) {
 TEST(Butterworth, SectionsMatchScipy) {
   for (const auto& d : designs()) {
     const Sos sos = butterworth(d.order, d.type, d.cutoffs, d.fs);
-    const auto want = read_rows("butter_" + d.name + "_sos.txt");
+    const auto want = testing::golden_rows("dsp", "butter_" + d.name + "_sos.txt");
     ASSERT_EQ(sos.sections.size(), want.size()) << d.name;
     for (std::size_t s = 0; s < want.size(); ++s) {
       for (std::size_t j = 0; j < 6; ++j) {
@@ -81,7 +77,7 @@ TEST(Butterworth, SectionsMatchScipy) {
 TEST(Butterworth, ResponseMatchesScipyOn1000Frequencies) {
   for (const auto& d : designs()) {
     const Sos sos = butterworth(d.order, d.type, d.cutoffs, d.fs);
-    const auto rows = read_rows("butter_" + d.name + "_resp.txt");
+    const auto rows = testing::golden_rows("dsp", "butter_" + d.name + "_resp.txt");
     ASSERT_EQ(rows.size(), 1000u);
     double worst = 0.0;
     for (const auto& r : rows) {
@@ -94,11 +90,11 @@ TEST(Butterworth, ResponseMatchesScipyOn1000Frequencies) {
 }
 
 TEST(SosFilter, SosfiltAndSosfiltfiltMatchScipy) {
-  const auto x = column(read_rows("input.txt"), 0);
+  const auto x = column(testing::golden_rows("dsp", "input.txt"), 0);
   for (const auto& d : designs()) {
     const Sos sos = butterworth(d.order, d.type, d.cutoffs, d.fs);
-    const auto y1 = column(read_rows("butter_" + d.name + "_sosfilt.txt"), 0);
-    const auto y2 = column(read_rows("butter_" + d.name + "_sosfiltfilt.txt"), 0);
+    const auto y1 = column(testing::golden_rows("dsp", "butter_" + d.name + "_sosfilt.txt"), 0);
+    const auto y2 = column(testing::golden_rows("dsp", "butter_" + d.name + "_sosfiltfilt.txt"), 0);
     const double e1 = rel_rms(sosfilt(sos, x), y1), e2 = rel_rms(sosfiltfilt(sos, x), y2);
     EXPECT_LE(e1, 1e-9) << d.name;
     EXPECT_LE(e2, 1e-9) << d.name;
@@ -135,7 +131,7 @@ TEST(Butterworth, LowpassMagnitudeIsAnalytic) {
 }
 
 TEST(SosFilter, StreamingEqualsOneBlock) {
-  const auto x = column(read_rows("input.txt"), 0);
+  const auto x = column(testing::golden_rows("dsp", "input.txt"), 0);
   const Sos sos = butterworth(7, BandType::bandpass, {0.05, 0.2}, 1.0);
   const auto whole = sosfilt(sos, x);
   SosFilter f(sos);

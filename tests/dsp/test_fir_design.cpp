@@ -42,14 +42,14 @@ Golden read_golden(const std::string& name) {
   return g;
 }
 
-struct Case {
+struct KaiserCase {
   std::string name;
   double att, fp, fst, fs;
 };
 
-std::vector<Case> cases() {
+std::vector<KaiserCase> kaiser_cases() {
   return ttlsim::testing::golden_records("dsp", "kaiser_cases.txt", [](std::istringstream& ss) {
-    Case c;
+    KaiserCase c;
     ss >> c.name >> c.att >> c.fp >> c.fst >> c.fs;
     return c;
   });
@@ -64,7 +64,7 @@ TEST(BesselI0, KnownValues) {
 }
 
 TEST(KaiserDesign, TapsMatchScipy) {
-  const auto cs = cases();
+  const auto cs = kaiser_cases();
   ASSERT_EQ(cs.size(), 3u);
   for (const auto& c : cs) {
     const Golden g = read_golden(c.name);

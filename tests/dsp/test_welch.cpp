@@ -21,10 +21,6 @@ namespace {
 
 using ttlsim::testing::column;
 
-std::vector<std::vector<double>> read_rows(const std::string& name) {
-  return ttlsim::testing::golden_rows("dsp", name);
-}
-
 // Local Gaussian generator for the tests only (splitmix64 + Box-Muller): deterministic and
 // independent of the project's noise streams.
 class TestGauss {
@@ -58,7 +54,8 @@ class TestGauss {
 TEST(Windows, MatchScipyAndHeinzel) {
   for (std::size_t n : {16u, 17u, 256u}) {
     for (Window w : {Window::nuttall4, Window::nuttall4c, Window::hann}) {
-      const auto want = column(read_rows("window_" + window_name(w) + "_" + std::to_string(n) + ".txt"), 0);
+      const auto want = column(
+          testing::golden_rows("dsp", "window_" + window_name(w) + "_" + std::to_string(n) + ".txt"), 0);
       const auto got = window(w, n);
       ASSERT_EQ(got.size(), n);
       for (std::size_t k = 0; k < n; ++k) EXPECT_NEAR(got[k], want[k], 1e-14) << window_name(w) << " " << k;
@@ -75,15 +72,15 @@ TEST(Windows, MatchScipyAndHeinzel) {
   EXPECT_THROW(window_from_name("blackman"), InputError);
 }
 
-struct Case {
+struct WelchCase {
   std::string name, window;
   std::size_t nperseg, noverlap;
   double fs;
 };
 
-std::vector<Case> cases() {
+std::vector<WelchCase> welch_cases() {
   return ttlsim::testing::golden_records("dsp", "welch_cases.txt", [](std::istringstream& ss) {
-    Case c;
+    WelchCase c;
     ss >> c.name >> c.window >> c.nperseg >> c.noverlap >> c.fs;
     return c;
   });
@@ -99,8 +96,8 @@ double max_rel(const std::vector<double>& got, const std::vector<double>& want) 
 // The options path (window, default overlap, navg) reproduces the segmenting that the golden
 // file was made with, and the PSD agrees bin by bin.
 TEST(Welch, MatchesScipyOnIdenticalSegmenting) {
-  const auto x = column(read_rows("welch_input.txt"), 0);
-  const auto cs = cases();
+  const auto x = column(testing::golden_rows("dsp", "welch_input.txt"), 0);
+  const auto cs = welch_cases();
   ASSERT_EQ(cs.size(), 5u);
   for (const auto& c : cs) {
     WelchOptions o;
@@ -114,7 +111,7 @@ TEST(Welch, MatchesScipyOnIdenticalSegmenting) {
     const Spectrum s = welch(x, c.fs, o);
     EXPECT_EQ(s.nperseg, c.nperseg) << c.name;
     EXPECT_EQ(s.noverlap, c.noverlap) << c.name;
-    const auto want = read_rows("welch_" + c.name + ".txt");
+    const auto want = testing::golden_rows("dsp", "welch_" + c.name + ".txt");
     const auto f = column(want, 0);
     ASSERT_EQ(s.f.size(), f.size()) << c.name;
     for (std::size_t k = 0; k < f.size(); ++k) EXPECT_NEAR(s.f[k], f[k], 1e-14 * c.fs) << c.name;
@@ -126,10 +123,10 @@ TEST(Welch, MatchesScipyOnIdenticalSegmenting) {
 }
 
 TEST(Welch, ExplicitWindowArrayMatchesScipy) {
-  const auto x = column(read_rows("welch_input.txt"), 0);
-  const auto w = column(read_rows("window_nuttall4_256.txt"), 0);
+  const auto x = column(testing::golden_rows("dsp", "welch_input.txt"), 0);
+  const auto w = column(testing::golden_rows("dsp", "window_nuttall4_256.txt"), 0);
   const Spectrum s = welch(x, 4.0, w, 180);
-  EXPECT_LE(max_rel(s.psd, column(read_rows("welch_n4_256.txt"), 1)), 1e-12);
+  EXPECT_LE(max_rel(s.psd, column(testing::golden_rows("dsp", "welch_n4_256.txt"), 1)), 1e-12);
 }
 
 // N_avg semantics: nperseg = floor(N / navg); with overlap more than navg segments are averaged.
@@ -150,7 +147,7 @@ TEST(Welch, NavgSegmenting) {
 // Parseval per segment: sum_k PSD_k df equals the window-weighted variance
 // sum_i (x_i - mean)^2 w_i^2 / sum_i w_i^2, averaged over the same segments (time domain, no FFT).
 TEST(Welch, ParsevalIdentity) {
-  const auto x = column(read_rows("welch_input.txt"), 0);
+  const auto x = column(testing::golden_rows("dsp", "welch_input.txt"), 0);
   for (std::size_t nperseg : {256u, 333u}) {
     WelchOptions o;
     o.nperseg = nperseg;
@@ -242,7 +239,7 @@ TEST(Welch, WindowMeanDetrendKeepsNearNyquistContentOutOfTheLowestBins) {
 // Plans for new lengths created concurrently from two threads (the planner is serialised by the
 // mutex) give the same bits as later serial calls.
 TEST(Welch, BitStableAndThreadSafe) {
-  const auto x = column(read_rows("welch_input.txt"), 0);
+  const auto x = column(testing::golden_rows("dsp", "welch_input.txt"), 0);
   WelchOptions a, b;
   a.nperseg = 611;
   b.nperseg = 733;

@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "axis_angle.hpp"
 #include "core/error.hpp"
 #include "dynamics/spacecraft_plant.hpp"
 
@@ -26,10 +27,7 @@ ttlsim::PlantParameters plant_with_inertia(const Mat3& inertia) {
   return p;
 }
 
-// Passive rotation about the unit axis u by the angle a (maps old-frame to new-frame components).
-Mat3 passive_axis_angle(const Vec3& u, double a) {
-  return std::cos(a) * Mat3::Identity() - std::sin(a) * skew(u) + (1.0 - std::cos(a)) * u * u.transpose();
-}
+using ttlsim::testing::passive_axis_angle;
 
 // A spacecraft in an orbital frame O rotating uniformly at |Ω| about the fixed axis n (J = O at t=0).
 struct RotatingFrame {

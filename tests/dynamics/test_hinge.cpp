@@ -17,7 +17,7 @@ using namespace ttlsim::dynamics;
 constexpr double two_pi = 6.283185307179586476925;
 
 // Diagonal MOSA inertia (4, 6, 6.5) with a 2 Hz, ζ = 0.05 mount (the shipped design's numbers).
-ttlsim::PlantParameters params(bool mount = true) {
+ttlsim::PlantParameters hinge_params(bool mount = true) {
   ttlsim::PlantParameters p;
   p.spacecraft.mass = 2000.0;
   p.spacecraft.inertia = Eigen::Vector3d(1800.0, 1900.0, 2600.0).asDiagonal();
@@ -45,7 +45,7 @@ double damped(double inertia, double k, double c, double x0, double t) {
 }
 
 TEST(MosaMount, FreeResponseIsTheDampedOscillator) {
-  const ttlsim::PlantParameters p = params();
+  const ttlsim::PlantParameters p = hinge_params();
   SpacecraftPlant plant(p);
   PlantState x = PlantState::Zero();
   mosa_alpha(x, 0) = Vec3(1e-6, 0.0, 0.0);
@@ -76,7 +76,7 @@ TEST(MosaMount, FreeResponseIsTheDampedOscillator) {
 
 TEST(MosaMount, CommonPhiModeIsTheDampedOscillatorAndTheOpeningStaysFree) {
   // φ_1 = 1 µrad, φ_2 = 3 µrad: common mode c = 2 µrad (held, I_zz = 6.5) and opening −2 µrad (free).
-  const ttlsim::PlantParameters p = params();
+  const ttlsim::PlantParameters p = hinge_params();
   SpacecraftPlant plant(p);
   PlantState x = PlantState::Zero();
   mosa_alpha(x, 0)(2) = 1e-6;
@@ -107,8 +107,8 @@ TEST(MosaMount, GyroscopicTorqueGivesTheStaticDeflection) {
   sc_omega(x) = Vec3(ws, 0.0, 0.0);
   mosa_omega(x, 0) = Vec3(0.0, 0.0, w);
   mosa_omega(x, 1) = Vec3(0.0, 0.0, -w);  // the opening mode: the common-mode mount stays unloaded
-  const ttlsim::PlantParameters p = params();
-  SpacecraftPlant plant(p), free_plant(params(false));
+  const ttlsim::PlantParameters p = hinge_params();
+  SpacecraftPlant plant(p), free_plant(hinge_params(false));
   plant.reset(x);
   free_plant.reset(x);
   for (int k = 0; k < 16 * 60; ++k) {
@@ -131,7 +131,7 @@ TEST(MosaMount, GyroscopicTorqueGivesTheStaticDeflection) {
 TEST(MosaMount, PhiEquationIsUnchanged) {
   // The paper's actuation t_H1 = −t_H2 about φ alone: θ, η and φ_1 + φ_2 stay zero, so the mount adds
   // nothing and φ is bit-identical to the plant without a mount (the paper's Eq. eom-mosa-attitude).
-  SpacecraftPlant held(params()), free_plant(params(false));
+  SpacecraftPlant held(hinge_params()), free_plant(hinge_params(false));
   ActuationInput act;
   act.mosa_torque[0] = Vec3(0.0, 0.0, 1e-9);
   act.mosa_torque[1] = Vec3(0.0, 0.0, -1e-9);
@@ -144,13 +144,13 @@ TEST(MosaMount, PhiEquationIsUnchanged) {
 }
 
 TEST(MosaMount, RejectsAModeTooFastForTheStep) {
-  ttlsim::PlantParameters p = params();
+  ttlsim::PlantParameters p = hinge_params();
   p.mosa.hinge_stiffness_eta = 6.0 * std::pow(two_pi * 3.0, 2);  // 3 Hz: ω·dt = 1.18 at 16 Hz
   EXPECT_THROW(SpacecraftPlant{p}, ttlsim::InputError);
-  p = params();
+  p = hinge_params();
   p.mosa.hinge_damping_theta = 200.0;  // overdamped, fast root (c + √(c² − 4kI))/(2I) = 47 1/s
   EXPECT_THROW(SpacecraftPlant{p}, ttlsim::InputError);
-  EXPECT_NO_THROW(SpacecraftPlant{params()});
+  EXPECT_NO_THROW(SpacecraftPlant{hinge_params()});
 }
 
 }  // namespace

@@ -11,7 +11,7 @@ namespace {
 
 using namespace ttlsim::dynamics;
 
-ttlsim::PlantParameters params() {
+ttlsim::PlantParameters mosa_params() {
   ttlsim::PlantParameters p;
   p.spacecraft.mass = 2000.0;
   p.spacecraft.inertia = Eigen::Vector3d(1800.0, 1900.0, 2600.0).asDiagonal();
@@ -26,7 +26,7 @@ ttlsim::PlantParameters params() {
 }
 
 TEST(Mosa, ConstantTorqueAboutThePhiAxisGivesQuadraticAngle) {
-  ttlsim::PlantParameters p = params();
+  ttlsim::PlantParameters p = mosa_params();
   p.mosa.inertia = Eigen::Vector3d(4.0, 6.0, 6.5).asDiagonal();
   SpacecraftPlant plant(p);
   ActuationInput act;
@@ -42,7 +42,7 @@ TEST(Mosa, ConstantTorqueAboutThePhiAxisGivesQuadraticAngle) {
 }
 
 TEST(Mosa, EtaIsFreeAndRespondsToTorque) {
-  ttlsim::PlantParameters p = params();
+  ttlsim::PlantParameters p = mosa_params();
   p.mosa.inertia = Eigen::Vector3d(4.0, 6.0, 6.5).asDiagonal();
   SpacecraftPlant plant(p);
   ActuationInput act;
@@ -53,7 +53,7 @@ TEST(Mosa, EtaIsFreeAndRespondsToTorque) {
 }
 
 TEST(Mosa, TorqueFreeAngularMomentumMagnitudeIsConserved) {
-  SpacecraftPlant plant(params());
+  SpacecraftPlant plant(mosa_params());
   PlantState x = PlantState::Zero();
   sc_omega(x) = Vec3(2e-3, -1e-3, 3e-3);  // spacecraft tumbling (torque-free)
   mosa_omega(x, 0) = Vec3(1e-3, 2e-3, -1.5e-3);
@@ -76,7 +76,7 @@ TEST(Mosa, TorqueFreeAngularMomentumMagnitudeIsConserved) {
 }
 
 TEST(Mosa, SpacecraftRotationDoesNotDragAMosaAtRest) {
-  SpacecraftPlant plant(params());
+  SpacecraftPlant plant(mosa_params());
   PlantState x = PlantState::Zero();
   sc_omega(x) = Vec3(1e-4, 2e-4, -3e-4);
   plant.reset(x);

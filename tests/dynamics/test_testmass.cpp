@@ -6,13 +6,14 @@
 
 #include <cmath>
 
+#include "axis_angle.hpp"
 #include "dynamics/spacecraft_plant.hpp"
 
 namespace {
 
 using namespace ttlsim::dynamics;
 
-ttlsim::PlantParameters params(double stiffness = 0.0) {
+ttlsim::PlantParameters testmass_params(double stiffness = 0.0) {
   ttlsim::PlantParameters p;
   p.spacecraft.mass = 2000.0;
   const Mat3 tilt = cardan_matrix(Vec3(0.1, 0.2, -0.3));
@@ -26,12 +27,10 @@ ttlsim::PlantParameters params(double stiffness = 0.0) {
   return p;
 }
 
-Mat3 passive_axis_angle(const Vec3& u, double a) {
-  return std::cos(a) * Mat3::Identity() - std::sin(a) * skew(u) + (1.0 - std::cos(a)) * u * u.transpose();
-}
+using ttlsim::testing::passive_axis_angle;
 
 TEST(TestMass, RelativeAccelerationUnderConstantThrustIsMinusForceOverSpacecraftMass) {
-  SpacecraftPlant plant(params());
+  SpacecraftPlant plant(testmass_params());
   ActuationInput act;
   act.thrust_force = Vec3(3e-4, -2e-4, 5e-4);  // N, B frame (no rotation: B = O = J)
   const OrbitInput still;
@@ -52,7 +51,7 @@ TEST(TestMass, FreeTestMassStaysInertiallyFixedWhileTheSpacecraftManoeuvres) {
   // Spacecraft thrusting and torqued (tens of mrad of rotation) inside an orbital frame rotating at
   // 1e-3 rad/s: the free TM's inertial position and velocity must not change. This exercises the
   // Euler, centrifugal and Coriolis terms of the TM equation and of the translation in O together.
-  SpacecraftPlant plant(params());
+  SpacecraftPlant plant(testmass_params());
   const Vec3 n = Vec3(0.2, -0.3, 1.0).normalized();
   const double rate = 1e-3;
   ActuationInput act;
@@ -90,7 +89,7 @@ TEST(TestMass, FreeTestMassStaysInertiallyFixedWhileTheSpacecraftManoeuvres) {
 }
 
 TEST(TestMass, ElectrostaticForceActsOnTheTestMassAndInReactionOnTheSpacecraft) {
-  SpacecraftPlant plant(params());
+  SpacecraftPlant plant(testmass_params());
   ActuationInput act;
   act.tm_force[1] = Vec3(1e-9, 2e-9, -1e-9);  // H_2 frame
   const OrbitInput still;
@@ -111,8 +110,8 @@ TEST(TestMass, CouplingSwitchRemovesThrustAndEulerTerms) {
   act.thrust_force = Vec3(1e-3, 2e-3, -1e-3);
   act.thrust_torque = Vec3(1e-4, -2e-4, 3e-4);
   const OrbitInput still;
-  SpacecraftDynamics on(params(), {.tm_coupling = true});
-  SpacecraftDynamics off(params(), {.tm_coupling = false});
+  SpacecraftDynamics on(testmass_params(), {.tm_coupling = true});
+  SpacecraftDynamics off(testmass_params(), {.tm_coupling = false});
   const StepInputs in = SpacecraftDynamics::step_inputs(0.0, act, still, PlantState::Zero());
   const PlantState don = on.derivative(in, 0.0, PlantState::Zero());
   const PlantState doff = off.derivative(in, 0.0, PlantState::Zero());
@@ -128,7 +127,7 @@ TEST(TestMass, CouplingSwitchRemovesThrustAndEulerTerms) {
 
 TEST(TestMass, PositiveStiffnessOscillatesAtRootK) {
   const double k = 1e-4;
-  SpacecraftPlant plant(params(k));
+  SpacecraftPlant plant(testmass_params(k));
   PlantState x = PlantState::Zero();
   tm_position(x, 0) = Vec3(1e-6, -2e-6, 0.5e-6);
   plant.reset(x);
@@ -141,7 +140,7 @@ TEST(TestMass, PositiveStiffnessOscillatesAtRootK) {
 
 TEST(TestMass, NegativeStiffnessGrowsAsCosh) {
   const double k = -1e-6;  // the shipped (LISA Pathfinder order) destabilising stiffness
-  SpacecraftPlant plant(params(k));
+  SpacecraftPlant plant(testmass_params(k));
   PlantState x = PlantState::Zero();
   tm_position(x, 1) = Vec3(1e-9, 0.0, 0.0);
   plant.reset(x);

@@ -1,6 +1,9 @@
 #pragma once
 // Synthetic inputs for the inference tests: Keplerian-like delays (constant unequal τ plus a small
-// linear drift) and independent band-limited random angle rates per MOSA and angle.
+// linear drift) and independent band-limited random angle rates per MOSA and angle; how far
+// estimated coefficients are from the true ones.
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -9,6 +12,7 @@
 #include "core/noise_stream.hpp"
 #include "dsp/butterworth.hpp"
 #include "dsp/sos_filter.hpp"
+#include "inference/coefficients.hpp"
 #include "inference/regressors.hpp"
 #include "tdi/delays.hpp"
 
@@ -64,6 +68,14 @@ inline AngleRates random_rates(std::size_t n, double amp, std::uint64_t seed = 1
     r.phi[m] = band_limited(n, tag + "/phi" + std::string(name(m)), amp, seed);
   }
   return r;
+}
+
+// Largest |a_k − b_k| relative to the largest |b_k|.
+inline double max_rel(const Coefficients& a, const Coefficients& b) {
+  double num = 0, den = 0;
+  for (std::size_t k = 0; k < n_coeff; ++k)
+    num = std::max(num, std::abs(a[k] - b[k])), den = std::max(den, std::abs(b[k]));
+  return num / den;
 }
 
 }  // namespace ttlsim::inference::test

@@ -11,13 +11,6 @@
 namespace ttlsim::inference {
 namespace {
 
-double max_rel(const Coefficients& a, const Coefficients& b) {
-  double num = 0, den = 0;
-  for (std::size_t k = 0; k < n_coeff; ++k)
-    num = std::max(num, std::abs(a[k] - b[k])), den = std::max(den, std::abs(b[k]));
-  return num / den;
-}
-
 TEST(Assembly, NoiseFreeSplitRecoversC) {
   const std::size_t n = 20000;
   const tdi::Delays d = test::kepler_like_delays(n);
@@ -30,7 +23,7 @@ TEST(Assembly, NoiseFreeSplitRecoversC) {
   ASSERT_TRUE(fp.sigma_inst.has_value());
   EXPECT_EQ(*fp.sigma_inst, 0.0);
   const Coefficients c = random_coefficients(23e-3, NoiseKey{1, 1}, "assembly");
-  EXPECT_LE(max_rel(fp.model.solve(fp.readout.at(c)), c), 1e-6);
+  EXPECT_LE(test::max_rel(fp.model.solve(fp.readout.at(c)), c), 1e-6);
   ASSERT_TRUE(fp.residual.has_value());
   EXPECT_EQ((*fp.residual)(c, c).max, 0.0);
 }
@@ -71,9 +64,9 @@ TEST(Assembly, SplitEqualsBakedWithWindow) {
   EXPECT_FALSE(b.sigma_inst.has_value());
   for (double lam : {0.0, heuristic_lambda(0.1e-9)}) {
     const Coefficients ca = a.model.solve(a.readout.at(c), lam), cb = b.model.solve(b.readout.at(c), lam);
-    std::cout << "split vs baked (window), lambda " << lam << ": " << max_rel(ca, cb) << "; |Ĉ − C|/C "
-              << max_rel(ca, c) << "\n";
-    EXPECT_LE(max_rel(ca, cb), 1e-9);
+    std::cout << "split vs baked (window), lambda " << lam << ": " << test::max_rel(ca, cb) << "; |Ĉ − C|/C "
+              << test::max_rel(ca, c) << "\n";
+    EXPECT_LE(test::max_rel(ca, cb), 1e-9);
   }
   FitInputs bad = split;
   bad.filter.window = FitWindow{500.0, 4900.0};

@@ -11,11 +11,12 @@
 #include "core/noise_stream.hpp"
 #include "inference/bias.hpp"
 #include "inference/diagnostics.hpp"
+#include "synthetic.hpp"
 
 namespace ttlsim::inference {
 namespace {
 
-constexpr double fs = 4.0;
+using test::fs;
 
 AcStats white(double var) { return AcStats{var, 0, 0, 0, 0}; }
 

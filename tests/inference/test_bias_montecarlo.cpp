@@ -18,11 +18,12 @@
 #include "inference/estimators.hpp"
 #include "inference/filtering.hpp"
 #include "inference/regressors.hpp"
+#include "synthetic.hpp"
 
 namespace ttlsim::inference {
 namespace {
 
-constexpr double fs = 4.0;
+using test::fs;
 
 std::vector<double> white(std::size_t n, const std::string& name, double sigma) {
   NoiseStream s(NoiseKey{11, 12}, "test/bias-mc/" + name);

@@ -24,13 +24,6 @@ Coefficients test_coefficients() {
   return c;
 }
 
-double max_rel(const Coefficients& a, const Coefficients& b) {
-  double num = 0, den = 0;
-  for (std::size_t k = 0; k < n_coeff; ++k)
-    num = std::max(num, std::abs(a[k] - b[k])), den = std::max(den, std::abs(b[k]));
-  return num / den;
-}
-
 // White per-link frequency noise standing in for the no-TTL readout (lasers cancel in TDI anyway).
 tdi::LinkSeries link_noise(std::size_t n, double amp) {
   tdi::LinkSeries s;
@@ -99,7 +92,7 @@ TEST(Estimators, NoiseFreeRecoversPlusC) {
   const Sim st = make_setup(24000, 0.0, 0.0);
   const LinearModel m(st.a);
   const Coefficients c_hat = m.solve(m.project(st.s_clean));
-  const double e = max_rel(c_hat, st.c);
+  const double e = test::max_rel(c_hat, st.c);
   std::cout << "noise-free LS: max |Ĉ − C|/max|C| = " << e << ", cond(A) = " << m.condition()
             << ", cond(A D⁻¹) = " << m.condition_equilibrated() << ", 3N = " << m.rows() << "\n";
   EXPECT_LE(e, 1e-6);
@@ -140,11 +133,12 @@ TEST(Estimators, IllConditionedQrAgreesWithNormalEquations) {
   const Coefficients qr = m.solve(p), ne = m.solve_normal(p);
   const double ce = m.condition_equilibrated();
   std::cout << "nearly identical φ on sc 1: cond(A D⁻¹) = " << ce << ", cond(A) = " << m.condition()
-            << "; |QR − normal|/max = " << max_rel(qr, ne) << ", |Ĉ_QR − C|/max = " << max_rel(qr, st.c)
-            << ", |Ĉ_normal − C|/max = " << max_rel(ne, st.c) << "\n";
+            << "; |QR − normal|/max = " << test::max_rel(qr, ne)
+            << ", |Ĉ_QR − C|/max = " << test::max_rel(qr, st.c)
+            << ", |Ĉ_normal − C|/max = " << test::max_rel(ne, st.c) << "\n";
   EXPECT_GT(ce, 1e3);
-  EXPECT_LE(max_rel(qr, ne), std::max(1e-14 * ce * ce, 1e-12));
-  EXPECT_LE(max_rel(qr, st.c), 1e-14 * ce);
+  EXPECT_LE(test::max_rel(qr, ne), std::max(1e-14 * ce * ce, 1e-12));
+  EXPECT_LE(test::max_rel(qr, st.c), 1e-14 * ce);
 }
 
 TEST(Estimators, TikhonovLimits) {
@@ -153,12 +147,12 @@ TEST(Estimators, TikhonovLimits) {
   const Projected p = m.project(st.s_baked);
   const Coefficients ls = m.solve(p);
   // λ = 0 is LS (triangular path) and the stacked path at a vanishing λ and the normal equations agree.
-  EXPECT_LE(max_rel(m.solve(p, 1e-300), ls), 1e-10);
-  EXPECT_LE(max_rel(m.solve_normal(p, 0.0), ls), 1e-8);
+  EXPECT_LE(test::max_rel(m.solve(p, 1e-300), ls), 1e-10);
+  EXPECT_LE(test::max_rel(m.solve_normal(p, 0.0), ls), 1e-8);
   // A moderate λ: stacked QR against the normal equations (AᵀA + 3NλI)c = AᵀS.
   const double ref = m.gram().trace() / (double(m.rows()) * 24);
   for (double f : {1e-4, 1e-2, 1.0})
-    EXPECT_LE(max_rel(m.solve(p, f * ref), m.solve_normal(p, f * ref)), 1e-9) << f;
+    EXPECT_LE(test::max_rel(m.solve(p, f * ref), m.solve_normal(p, f * ref)), 1e-9) << f;
   // λ → ∞ drives Ĉ → 0, monotonically in norm.
   double prev = rms(ls);
   for (double f : {1e-2, 1.0, 1e2, 1e6, 1e12}) {
@@ -180,10 +174,10 @@ TEST(Estimators, AetInvariance) {
   const double lam = 1e-3 * xyz.gram().trace() / (double(xyz.rows()) * 24);
   for (double l : {0.0, lam}) {
     const Coefficients cx = xyz.solve(px, l), ca = aet.solve(pa, l);
-    std::cout << "lambda " << l << ": |Ĉ_AET − Ĉ_XYZ|/max = " << max_rel(ca, cx)
-              << ", |Ĉ − C|/max = " << max_rel(cx, st.c) << "\n";
-    EXPECT_LE(max_rel(ca, cx), 1e-9);
-    EXPECT_GT(max_rel(cx, st.c), 1e-4);  // the noise matters, so the invariance is not trivial
+    std::cout << "lambda " << l << ": |Ĉ_AET − Ĉ_XYZ|/max = " << test::max_rel(ca, cx)
+              << ", |Ĉ − C|/max = " << test::max_rel(cx, st.c) << "\n";
+    EXPECT_LE(test::max_rel(ca, cx), 1e-9);
+    EXPECT_GT(test::max_rel(cx, st.c), 1e-4);  // the noise matters, so the invariance is not trivial
   }
 }
 
@@ -196,8 +190,8 @@ TEST(Estimators, ReuseIdentity) {
   const double lam = heuristic_lambda(0.2e-9);
   for (double l : {0.0, lam}) {
     const Coefficients a = m.solve(split.at(st.c), l), b = m.solve(baked.at(st.c), l);
-    std::cout << "reuse vs baked, lambda " << l << ": " << max_rel(a, b) << "\n";
-    EXPECT_LE(max_rel(a, b), 1e-9);
+    std::cout << "reuse vs baked, lambda " << l << ": " << test::max_rel(a, b) << "\n";
+    EXPECT_LE(test::max_rel(a, b), 1e-9);
   }
   // Another coefficient set on the same simulation only needs the 24 × 24 product.
   const Coefficients c2 = equal_coefficients(2.3e-3);
@@ -210,7 +204,7 @@ TEST(Estimators, ReuseIdentity) {
   for (std::size_t k = 0; k < 24; ++k) d[k] = e2[k] - z[k];
   Coefficients linc;
   for (std::size_t k = 0; k < 24; ++k) linc[k] = lin(Eigen::Index(k));
-  EXPECT_LE(max_rel(d, linc), 1e-8);
+  EXPECT_LE(test::max_rel(d, linc), 1e-8);
 }
 
 TEST(Estimators, HeuristicLambda) {

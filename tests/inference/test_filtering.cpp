@@ -9,11 +9,12 @@
 
 #include "core/error.hpp"
 #include "inference/filtering.hpp"
+#include "synthetic.hpp"
 
 namespace ttlsim::inference {
 namespace {
 
-constexpr double fs = 4.0;
+using test::fs;
 
 TEST(Segment, DefaultMarginsCropTheValidRange) {
   const Segment s = plan_segment(FilterSpec{}, 10000, fs, 0.0, {100, 9900});

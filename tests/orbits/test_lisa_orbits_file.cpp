@@ -18,7 +18,6 @@ using namespace ttlsim::orbits;
 namespace fs = std::filesystem;
 
 namespace {
-constexpr double year = constants::sidereal_year;
 
 fs::path tmp(const std::string& name) {
   return fs::temp_directory_path() / ("ttlsim_orbits_" + std::to_string(::getpid()) + "_" + name);
@@ -71,10 +70,10 @@ TEST(LisaOrbitsFile, RoundTripGivesLttWithin1ns) {
   write_lisa_orbits_file(kepler, p.string(), TimeGrid{0.0, 1e5, 317});
   const LisaOrbitsFile file(p.string());
   EXPECT_EQ(file.t_begin(), 0.0);
-  EXPECT_GE(file.t_end(), year);
+  EXPECT_GE(file.t_end(), constants::sidereal_year);
   double worst_ltt = 0.0, worst_rate = 0.0, worst_x = 0.0;
   for (int k = 0; k < 500; ++k) {
-    const double t = year * (k + 0.37) / 501.0;  // between the samples
+    const double t = constants::sidereal_year * (k + 0.37) / 501.0;  // between the samples
     for (Mosa m : all_mosas) {
       worst_ltt = std::max(worst_ltt, std::abs(file.ltt(m, t) - kepler.ltt(m, t)));
       worst_rate = std::max(worst_rate, std::abs(file.ltt_rate(m, t) - kepler.ltt_rate(m, t)));
@@ -87,9 +86,9 @@ TEST(LisaOrbitsFile, RoundTripGivesLttWithin1ns) {
   EXPECT_LT(worst_ltt, 1e-9);
   EXPECT_LT(worst_rate, 1e-13);
   EXPECT_LT(worst_x, 1.0);
-  checks::expect_ltt_asymmetry(file, 0.0, year, 13);
-  checks::expect_pointing_along_arms(file, 0.42 * year);
-  checks::expect_frame_rates(file, 0.42 * year, 1000.0);
+  checks::expect_ltt_asymmetry(file, 0.0, constants::sidereal_year, 13);
+  checks::expect_pointing_along_arms(file, 0.42 * constants::sidereal_year);
+  checks::expect_frame_rates(file, 0.42 * constants::sidereal_year, 1000.0);
   // The stored column 0 is link 12, column 1 link 23 (file order).
   const io::File raw = io::File::open(p.string());
   const io::Array ltt = raw.read("tcb/ltt", {317, 6});

@@ -17,7 +17,6 @@ using namespace ttlsim::orbits;
 namespace fs = std::filesystem;
 
 namespace {
-constexpr double year = constants::sidereal_year;
 const char* folder = "data/orbits/esa-crema-2p0-trailing";
 
 std::array<std::string, 3> oem_paths(const fs::path& dir) {
@@ -119,7 +118,7 @@ TEST(Oem, ArmsAnglesAndLttOverTheFirstYear) {
   TTLSIM_REQUIRE_SHARED(dir, folder);
   const OemOrbits o = OemOrbits::from_files(oem_paths(dir));
   EXPECT_EQ(o.t_begin(), 0.0);
-  const auto r = checks::measure(o, 0.0, year, 731, "esa-trailing");
+  const auto r = checks::measure(o, 0.0, constants::sidereal_year, 731, "esa-trailing");
   EXPECT_GT(r.arm.lo, 2.5e9 * (1 - 0.02));
   EXPECT_LT(r.arm.hi, 2.5e9 * (1 + 0.02));
   EXPECT_GT(r.angle_deg.lo, 60.0 - 1.5);
@@ -131,15 +130,15 @@ TEST(Oem, ArmsAnglesAndLttOverTheFirstYear) {
 TEST(Oem, AsymmetryPointingAndFrameRates) {
   TTLSIM_REQUIRE_SHARED(dir, folder);
   const OemOrbits o = OemOrbits::from_files(oem_paths(dir));
-  checks::expect_ltt_asymmetry(o, 0.0, year, 25);
-  for (double t : {1e5, 0.3 * year, 0.71 * year}) {
+  checks::expect_ltt_asymmetry(o, 0.0, constants::sidereal_year, 25);
+  for (double t : {1e5, 0.3 * constants::sidereal_year, 0.71 * constants::sidereal_year}) {
     checks::expect_pointing_along_arms(o, t);
     checks::expect_frame_rates(o, t, 1000.0);
-    const double Omega = 2 * constants::pi / year;
+    const double Omega = 2 * constants::pi / constants::sidereal_year;
     for (int i = 1; i <= 3; ++i) EXPECT_NEAR(o.omega_OJ(i, t).norm(), Omega, 0.05 * Omega);
   }
   // τ̇ (analytic, from the interpolant's velocities) against the derivative of τ.
-  for (double t : {2e5, 0.5 * year})
+  for (double t : {2e5, 0.5 * constants::sidereal_year})
     for (Mosa m : all_mosas) {
       const double h = 50.0;
       EXPECT_NEAR(o.ltt_rate(m, t), (o.ltt(m, t + h) - o.ltt(m, t - h)) / (2 * h), 1e-12)

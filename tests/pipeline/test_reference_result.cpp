@@ -7,7 +7,7 @@
 //
 // The file was written once, from the commit that added this test, by
 //   TTLSIM_WRITE_REFERENCE=tests/golden/pipeline/reference_task.txt
-//   build/tests/pipeline/test_pipeline_reference_result
+//   build/tests/pipeline/test_pipeline --gtest_filter='ReferenceResult.*'
 // (the same code path, then writing instead of comparing). Regenerate only when the physics
 // changes on purpose, and say so in the commit.
 #include <gtest/gtest.h>

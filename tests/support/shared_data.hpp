@@ -26,6 +26,9 @@ inline std::filesystem::path source_dir() {
   return env ? std::filesystem::path(env) : std::filesystem::path(".");
 }
 
+// The shipped parameter file, params/lisa.toml.
+inline std::filesystem::path shipped_params() { return source_dir() / "params/lisa.toml"; }
+
 }  // namespace ttlsim::testing
 
 // Use at the top of a test: yields `path` (under shared/) or skips/fails when it is missing.

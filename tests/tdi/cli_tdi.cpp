@@ -12,6 +12,7 @@
 #include <fstream>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "io/hdf5_file.hpp"
@@ -21,9 +22,8 @@
 namespace ttlsim::tdi {
 namespace {
 
-namespace fs = std::filesystem;
 constexpr double rate = 4.0, f0 = 0.05, phase = 0.7;
-constexpr std::size_t n = 1200;
+constexpr std::size_t samples = 1200;
 
 PerMosa<double> arms() {
   PerMosa<double> tau;
@@ -35,16 +35,16 @@ PerMosa<double> arms() {
 // Beatnotes zero except ISI_21 = cos(ωt + φ), so η_21 = ISI_21 and all other η vanish.
 void write_input(const std::string& path, bool with_rfi = true) {
   auto f = io::File::create(path);
-  const auto grid = TimeGrid::from_rate(100.0, rate, n);
+  const auto grid = TimeGrid::from_rate(100.0, rate, samples);
   PerMosa<std::vector<double>> zero, isi, tau, tau_dot;
   const auto t = arms();
   for (Mosa m : all_mosas) {
-    zero[m].assign(n, 0.0);
-    isi[m].assign(n, 0.0);
-    tau[m].assign(n, t[m]);
-    tau_dot[m].assign(n, 0.0);
+    zero[m].assign(samples, 0.0);
+    isi[m].assign(samples, 0.0);
+    tau[m].assign(samples, t[m]);
+    tau_dot[m].assign(samples, 0.0);
   }
-  for (std::size_t k = 0; k < n; ++k)
+  for (std::size_t k = 0; k < samples; ++k)
     isi[Mosa::m21][k] = std::cos(2 * std::numbers::pi * f0 * static_cast<double>(k) / rate + phase);
   const std::pair<std::string, const PerMosa<std::vector<double>>*> groups[] = {
       {"isi", &isi}, {"rfi", &zero}, {"tmi", &zero}, {"delay", &tau}, {"delay_rate", &tau_dot}};
@@ -60,8 +60,11 @@ struct CliResult {
   std::string err;
 };
 CliResult ttlsim(const std::string& args) {
-  const std::string err_file = (fs::temp_directory_path() / "ttlsim_tdi_cli_stderr.txt").string();
-  const int status = std::system((std::string(TTLSIM_EXE) + " " + args + " 2> " + err_file).c_str());
+  const std::string err_file =
+      (std::filesystem::temp_directory_path() / "ttlsim_tdi_cli_stderr.txt").string();
+  const char* exe = std::getenv("TTLSIM_EXE");  // set by ctest (tests/tdi/CMakeLists.txt)
+  if (exe == nullptr) throw std::runtime_error("TTLSIM_EXE is not set: run this test through ctest");
+  const int status = std::system((std::string(exe) + " " + args + " 2> " + err_file).c_str());
   std::ifstream in(err_file);
   std::stringstream ss;
   ss << in.rdbuf();
@@ -70,9 +73,10 @@ CliResult ttlsim(const std::string& args) {
 
 class TdiCli : public ::testing::Test {
  protected:
-  fs::path dir = fs::temp_directory_path() / ("ttlsim_tdi_cli_" + std::to_string(::getpid()));
-  void SetUp() override { fs::create_directories(dir); }
-  void TearDown() override { fs::remove_all(dir); }
+  std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("ttlsim_tdi_cli_" + std::to_string(::getpid()));
+  void SetUp() override { std::filesystem::create_directories(dir); }
+  void TearDown() override { std::filesystem::remove_all(dir); }
   std::string file(const char* name) const { return (dir / name).string(); }
 };
 
@@ -81,7 +85,7 @@ double max_error_vs_analytic(const io::File& out, const std::string& group) {
   const double w = 2 * std::numbers::pi * f0;
   const auto first = static_cast<std::size_t>(out.attr_int(group, "valid_first"));
   const auto last = static_cast<std::size_t>(out.attr_int(group, "valid_last"));
-  EXPECT_GT(last, first + n / 2);
+  EXPECT_GT(last, first + samples / 2);
   EXPECT_NEAR(out.attr_double(group, "t0"), 100.0, 0.0);
   const std::vector<double> xyz[3] = {io::read_series(out, group, "X"), io::read_series(out, group, "Y"),
                                       io::read_series(out, group, "Z")};

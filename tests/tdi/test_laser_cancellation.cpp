@@ -17,8 +17,8 @@
 namespace ttlsim::tdi {
 namespace {
 
-constexpr double fs = 4.0;
-constexpr std::size_t n = 80000;  // 20 000 s
+constexpr double scenario_fs = 4.0;
+constexpr std::size_t scenario_samples = 80000;  // 20 000 s
 
 struct Laser {
   std::vector<double> amp, freq, phase;
@@ -58,16 +58,16 @@ Scenario make_setup() {
       p[m].phase.push_back(u(gen));
     }
   Scenario s;
-  s.delays.fs = fs;
+  s.delays.fs = scenario_fs;
   for (Mosa m : all_mosas) {
     auto& tau = s.delays.tau[m];
     auto& td = s.delays.tau_dot[m];
-    tau.resize(n);
-    td.assign(n, rate[m]);
-    s.beatnotes.isi[m].resize(n);
-    s.beatnotes.rfi[m].resize(n);
-    for (std::size_t k = 0; k < n; ++k) {
-      const double t = static_cast<double>(k) / fs;
+    tau.resize(scenario_samples);
+    td.assign(scenario_samples, rate[m]);
+    s.beatnotes.isi[m].resize(scenario_samples);
+    s.beatnotes.rfi[m].resize(scenario_samples);
+    for (std::size_t k = 0; k < scenario_samples; ++k) {
+      const double t = static_cast<double>(k) / scenario_fs;
       tau[k] = tau0[m] + rate[m] * t;
       const double local = p[m](t);
       s.beatnotes.isi[m][k] = (1.0 - rate[m]) * p.distant(m)(t - tau[k]) - local;
@@ -77,7 +77,7 @@ Scenario make_setup() {
   }
   double ss = 0.0;
   for (double v : s.beatnotes.isi[Mosa::m12]) ss += v * v;
-  s.isi_rms = std::sqrt(ss / n);
+  s.isi_rms = std::sqrt(ss / scenario_samples);
   return s;
 }
 
@@ -89,7 +89,7 @@ double rms(const std::vector<double>& x, std::size_t a, std::size_t b) {
 
 double x_over_isi(const Scenario& s, const Delays& d, const Options& opt) {
   const Michelson m = michelson(s.beatnotes, d, opt);
-  EXPECT_GT(m.last_valid - m.first_valid, n - 400);
+  EXPECT_GT(m.last_valid - m.first_valid, scenario_samples - 400);
   return rms(m.x, m.first_valid, m.last_valid) / s.isi_rms;
 }
 
