@@ -2,9 +2,13 @@
 # The test command: install packages, configure, build, run every test (ctest), then the unit tests
 # again under AddressSanitizer + UndefinedBehaviorSanitizer (leak detection on; MPI tests carry the
 # label "mpi", not "unit", so Open MPI's own allocations are not reported). Exit code ≠ 0 if
-# anything fails. Measured on 2 cores (clean clone, packages already installed, 2026-12-13 session 5):
-# 32.2 min in all — main pass 14.6 min (build 10, tests 4.4), sanitizer pass 17.6 min (build 14.4,
-# tests 3.2).
+# anything fails.
+# Clean-clone time on 2 cores, packages installed [min] (* scaled from the measured CPU time of the
+# builds with ccache off, the machine being shared: Release build 15.4 -> 12.1 CPU-min, test
+# sources of the sanitizer build 7.0 -> 4.8 CPU-min):
+#   date        change                                          build  tests  asan build  asan tests   all
+#   2026-12-13  one test executable per test file                  10.0    4.4        14.4         3.2  32.2
+#   2026-12-19  one unity-built test executable per test folder    7.9*   4.4       12.7*         3.2  28.2*
 #   TTLSIM_SKIP_SANITIZE=1  skip the sanitizer pass      TTLSIM_JOBS=N  parallel build jobs
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,9 +22,9 @@ cmake --build build -j "$jobs"
 
 if [ "${TTLSIM_SKIP_SANITIZE:-0}" != "1" ]; then
   echo "== sanitizer pass (ASan + UBSan) on the unit tests"
-  # -O1 -g1: line tables are enough for the reports and compile faster than -O2 -g (CI budget 30 min;
-  # measured 10.5 min build + 3.2 min tests). GCC 12 at -O1 with ASan reports -Wmaybe-uninitialized
-  # inside libstdc++'s <regex> (std::function in its NFA states): false positives, silenced here only.
+  # -O1 -g1: line tables are enough for the reports and compile faster than -O2 -g. GCC 12 at -O1
+  # with ASan reports -Wmaybe-uninitialized inside libstdc++'s <regex> (std::function in its NFA
+  # states): false positives, silenced here only.
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -Wno-maybe-uninitialized" \
     -DTTLSIM_SANITIZE=ON -DTTLSIM_BUILD_BENCH=OFF >/dev/null
