@@ -7,24 +7,23 @@
 
 using namespace ttlsim::io;
 
-namespace {
-class MpiEnvironment : public ::testing::Environment {
- public:
-  void SetUp() override {
+// MPI starts only when this suite runs: test_io also holds the serial io tests, which the
+// sanitizer pass runs with leak detection, and Open MPI's own allocations must stay out of them.
+class Hdf5Mpio : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
     int init = 0;
     MPI_Initialized(&init);
     if (!init) MPI_Init(nullptr, nullptr);
   }
-  void TearDown() override {
+  static void TearDownTestSuite() {
     int fin = 0;
     MPI_Finalized(&fin);
     if (!fin) MPI_Finalize();
   }
 };
-const auto* const mpi_env = ::testing::AddGlobalTestEnvironment(new MpiEnvironment);
-}  // namespace
 
-TEST(Hdf5Mpio, ParallelCreateWriteAndSerialReadBack) {
+TEST_F(Hdf5Mpio, ParallelCreateWriteAndSerialReadBack) {
   const auto p =
       std::filesystem::temp_directory_path() / ("ttlsim_io_mpio_" + std::to_string(::getpid()) + ".h5");
   MPI_Comm comm = MPI_COMM_WORLD;
