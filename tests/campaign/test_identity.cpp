@@ -22,34 +22,34 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string read(const fs::path& p) {
+std::string read_bytes(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
 }
 
-fs::path scratch(const std::string& name) {
+fs::path scratch_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("ttlsim_identity_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
 }
 
-campaign::Plan plan_of(const std::string& base) {
+campaign::Plan identity_plan(const std::string& base) {
   const std::string text =
       "[campaign]\nname = \"identity\"\nseed = 3\nseeds = 2\npipeline = \"lisa\"\n[base]\nduration = 4000\n" +
       base;
   return campaign::make_plan(campaign::parse_campaign_spec(text, "identity.toml"));
 }
 
-std::string quoted(const fs::path& p) { return "\"" + p.string() + "\""; }
+std::string toml_quoted(const fs::path& p) { return std::string("\"").append(p.string()).append("\""); }
 
 }  // namespace
 
 TEST(TaskIdentity, KeplerianKeysIgnoreTheOrbitsFolder) {
-  const auto a = plan_of("orbits = \"keplerian\"\n");
-  const auto b = plan_of("orbits = \"keplerian\"\norbits_dir = \"/nonexistent/elsewhere\"\n");
+  const auto a = identity_plan("orbits = \"keplerian\"\n");
+  const auto b = identity_plan("orbits = \"keplerian\"\norbits_dir = \"/nonexistent/elsewhere\"\n");
   for (std::size_t t = 0; t < a.tasks.size(); ++t) {
     EXPECT_EQ(a.tasks[t].noise_key, b.tasks[t].noise_key);
     EXPECT_EQ(a.tasks[t].task_key, b.tasks[t].task_key);
@@ -58,8 +58,8 @@ TEST(TaskIdentity, KeplerianKeysIgnoreTheOrbitsFolder) {
 }
 
 TEST(TaskIdentity, ParameterFileEntersByContent) {
-  const fs::path dir = scratch("params");
-  const std::string original = read(default_parameter_path());
+  const fs::path dir = scratch_dir("params");
+  const std::string original = read_bytes(default_parameter_path());
   // The same values in another folder, with a comment added and a number respelt: same keys.
   std::string copy = "# a copy\n" + original;
   const auto at = copy.find("mass = 2000.0");
@@ -71,9 +71,10 @@ TEST(TaskIdentity, ParameterFileEntersByContent) {
   heavier.replace(heavier.find("mass = 2000.0"), 13, "mass = 2500.0");
   std::ofstream(dir / "heavier.toml") << heavier;
 
-  const auto a = plan_of("orbits = \"keplerian\"\n");
-  const auto b = plan_of("orbits = \"keplerian\"\nparams = " + quoted(dir / "copy.toml") + "\n");
-  const auto c = plan_of("orbits = \"keplerian\"\nparams = " + quoted(dir / "heavier.toml") + "\n");
+  const auto a = identity_plan("orbits = \"keplerian\"\n");
+  const auto b = identity_plan("orbits = \"keplerian\"\nparams = " + toml_quoted(dir / "copy.toml") + "\n");
+  const auto c =
+      identity_plan("orbits = \"keplerian\"\nparams = " + toml_quoted(dir / "heavier.toml") + "\n");
   for (std::size_t t = 0; t < a.tasks.size(); ++t) {
     EXPECT_EQ(a.tasks[t].task_key, b.tasks[t].task_key);
     EXPECT_EQ(a.tasks[t].noise_key, b.tasks[t].noise_key);
@@ -87,16 +88,16 @@ TEST(TaskIdentity, ParameterFileEntersByContent) {
 }
 
 TEST(TaskIdentity, ResolvedContentIsWhatSimulateReads) {
-  const auto a = plan_of("orbits = \"keplerian\"\n");
+  const auto a = identity_plan("orbits = \"keplerian\"\n");
   const auto spec = a.sim_spec(a.units[0], 1);
   ASSERT_TRUE(spec.inputs);
-  EXPECT_EQ(spec.inputs->content.at("parameters"), read(default_parameter_path()));
-  EXPECT_EQ(spec.inputs->parameters, canonical_toml(read(default_parameter_path()), "params"));
+  EXPECT_EQ(spec.inputs->content.at("parameters"), read_bytes(default_parameter_path()));
+  EXPECT_EQ(spec.inputs->parameters, canonical_toml(read_bytes(default_parameter_path()), "params"));
 }
 
 TEST(TaskIdentity, NumericsKeysLeaveTheNoiseKey) {
-  const auto a = plan_of("orbits = \"keplerian\"\n");
-  const auto b = plan_of("orbits = \"keplerian\"\norbit_step = 300\n");
+  const auto a = identity_plan("orbits = \"keplerian\"\n");
+  const auto b = identity_plan("orbits = \"keplerian\"\norbit_step = 300\n");
   for (std::size_t t = 0; t < a.tasks.size(); ++t) {
     EXPECT_EQ(a.tasks[t].noise_key, b.tasks[t].noise_key);
     EXPECT_FALSE(a.tasks[t].task_key == b.tasks[t].task_key);
@@ -105,29 +106,29 @@ TEST(TaskIdentity, NumericsKeysLeaveTheNoiseKey) {
 
 TEST(TaskIdentity, OemOrbitsEnterByTheFilesBytes) {
   TTLSIM_REQUIRE_SHARED(esa, "data/orbits/esa-crema-2p0-trailing");
-  const fs::path dir = scratch("oem");
+  const fs::path dir = scratch_dir("oem");
   for (const auto& f : fs::directory_iterator(esa)) fs::copy_file(f.path(), dir / f.path().filename());
-  const auto a = plan_of("orbits = \"esa-trailing\"\norbits_dir = " + quoted(esa) + "\n");
-  const auto b = plan_of("orbits = \"esa-trailing\"\norbits_dir = " + quoted(dir) + "\n");
-  const auto k = plan_of("orbits = \"keplerian\"\n");
+  const auto a = identity_plan("orbits = \"esa-trailing\"\norbits_dir = " + toml_quoted(esa) + "\n");
+  const auto b = identity_plan("orbits = \"esa-trailing\"\norbits_dir = " + toml_quoted(dir) + "\n");
+  const auto k = identity_plan("orbits = \"keplerian\"\n");
   for (std::size_t t = 0; t < a.tasks.size(); ++t) {
     EXPECT_EQ(a.tasks[t].task_key, b.tasks[t].task_key);
     EXPECT_FALSE(a.tasks[t].noise_key == k.tasks[t].noise_key);
   }
   // One changed byte in one file: another identity.
   const fs::path sc2 = dir / "trajectory_out_mida-20deg_cw_sg-2nmss_may_launch_lisa2.oem";
-  std::string bytes = read(sc2);
+  std::string bytes = read_bytes(sc2);
   const auto date = bytes.find("CREATION_DATE  = 2024-11-15T14:45:31");
   ASSERT_NE(date, std::string::npos);
   bytes[date + 35] = '2';  // one byte of the header
   std::ofstream(sc2, std::ios::binary) << bytes;
-  const auto c = plan_of("orbits = \"esa-trailing\"\norbits_dir = " + quoted(dir) + "\n");
+  const auto c = identity_plan("orbits = \"esa-trailing\"\norbits_dir = " + toml_quoted(dir) + "\n");
   EXPECT_FALSE(a.tasks[0].task_key == c.tasks[0].task_key);
   EXPECT_NE(a.simulations[0], c.simulations[0]);
 }
 
 TEST(TaskIdentity, WorkersPlanWithWhatRankZeroRead) {
-  const auto a = plan_of("orbits = \"keplerian\"\n");
+  const auto a = identity_plan("orbits = \"keplerian\"\n");
   const auto given =
       campaign::given_resolver(campaign::inputs_from_json(campaign::inputs_json(a.inputs, true)), "rank 0");
   const std::string text =
@@ -150,24 +151,24 @@ TEST(TaskIdentity, WorkersPlanWithWhatRankZeroRead) {
 TEST(TaskIdentity, OrbitsAreSpeltOneWayAndEnterByContent) {
   TTLSIM_REQUIRE_SHARED(esa, "data/orbits/esa-crema-2p0-trailing");
   const std::string files =
-      "[" + quoted(esa / "trajectory_out_mida-20deg_cw_sg-2nmss_may_launch_lisa1.oem") + ", " +
-      quoted(esa / "trajectory_out_mida-20deg_cw_sg-2nmss_may_launch_lisa2.oem") + ", " +
-      quoted(esa / "trajectory_out_mida-20deg_cw_sg-2nmss_may_launch_lisa3.oem") + "]";
+      "[" + toml_quoted(esa / "trajectory_out_mida-20deg_cw_sg-2nmss_may_launch_lisa1.oem") + ", " +
+      toml_quoted(esa / "trajectory_out_mida-20deg_cw_sg-2nmss_may_launch_lisa2.oem") + ", " +
+      toml_quoted(esa / "trajectory_out_mida-20deg_cw_sg-2nmss_may_launch_lisa3.oem") + "]";
   // The shipped ESA set named by its files is the same input, so the same tasks.
-  const auto named = plan_of("orbits = { oem = " + files + " }\n");
-  const auto esa_set = plan_of("orbits = \"esa-trailing\"\n");
+  const auto named = identity_plan("orbits = { oem = " + files + " }\n");
+  const auto esa_set = identity_plan("orbits = \"esa-trailing\"\n");
   for (std::size_t t = 0; t < named.tasks.size(); ++t)
     EXPECT_EQ(named.tasks[t].task_key, esa_set.tasks[t].task_key);
 
   // A LISA Orbits file (written here from the Keplerian model), read at plan time and keyed by its
   // bytes: a copy elsewhere is the same input, and it is not the Keplerian model itself.
-  const fs::path dir = scratch("lisa_orbits");
+  const fs::path dir = scratch_dir("lisa_orbits");
   const orbits::KeplerianOrbits kepler;
   orbits::write_lisa_orbits_file(kepler, (dir / "a.h5").string(), TimeGrid{0.0, 100.0, 200});
   fs::copy_file(dir / "a.h5", dir / "b.h5");
-  const auto a = plan_of("orbits = { lisa_orbits = " + quoted(dir / "a.h5") + " }\n");
-  const auto b = plan_of("orbits = { lisa_orbits = " + quoted(dir / "b.h5") + " }\n");
-  const auto k = plan_of("orbits = \"keplerian\"\n");
+  const auto a = identity_plan("orbits = { lisa_orbits = " + toml_quoted(dir / "a.h5") + " }\n");
+  const auto b = identity_plan("orbits = { lisa_orbits = " + toml_quoted(dir / "b.h5") + " }\n");
+  const auto k = identity_plan("orbits = \"keplerian\"\n");
   EXPECT_EQ(a.tasks[0].task_key, b.tasks[0].task_key);
   EXPECT_FALSE(a.tasks[0].noise_key == k.tasks[0].noise_key);
   EXPECT_NE(a.simulations[0].find("inputs.orbits.file.sha256="), std::string::npos);
@@ -178,7 +179,7 @@ TEST(TaskIdentity, OrbitsAreSpeltOneWayAndEnterByContent) {
 
   // Files that do not fit the kind are refused at plan time, naming the key.
   try {
-    plan_of("orbits = { oem = [" + quoted(dir / "a.h5") + "] }\n");
+    identity_plan("orbits = { oem = [" + toml_quoted(dir / "a.h5") + "] }\n");
     ADD_FAILURE() << "one OEM file was accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("orbits_files"), std::string::npos) << e.what();
