@@ -11,6 +11,7 @@
 #include "app/cli_checks.hpp"
 #include "app/commands.hpp"
 #include "app/output_provenance.hpp"
+#include "app/scenario_args.hpp"
 #include "campaign/single_task.hpp"
 #include "campaign/task_pipeline.hpp"
 #include "core/stopwatch.hpp"
@@ -24,20 +25,13 @@ namespace ttlsim::app {
 
 namespace {
 
-struct InstrumentArgs {
-  std::string config;
-  std::vector<std::string> set;
-  std::uint64_t seed = 0;
-  std::uint64_t campaign_seed = 0;
+struct InstrumentArgs : ScenarioArgs {
   std::string out = "beatnotes.h5";
 };
 
 void run(const InstrumentArgs& a) {
   refuse_campaign_results(a.out, "--out");
-  const pipeline::TaskPipeline& p = campaign::find_pipeline("lisa");
-  // The same resolution and noise key as `ttlsim run` and campaign task `seed` of this scenario.
-  const campaign::SingleTask task =
-      campaign::single_task(p, campaign::read_scenario_file(a.config, a.set, p), a.campaign_seed, a.seed);
+  const campaign::SingleTask task = resolve_task(a);
   const pipeline::SimConfig sc = pipeline::sim_config(task.sim.values);
   const NoiseKey key = pipeline::generator_key(task.sim.noise_key);
   const instrument::InstrumentConfig cfg =
@@ -80,15 +74,9 @@ void register_instrument(CLI::App& app) {
       "instrument",
       "Beatnotes and delays of a scenario (instrument noises only, no jitter): the instrument "
       "stage of `ttlsim run`");
-  cmd->add_option(
-         "--config", args->config,
-         "scenario file (the keys of `ttlsim run`: duration, orbits, noise.*, params, ...); none: the "
-         "defaults")
-      ->check(readable_file);
-  cmd->add_option("--set", args->set, "override a scenario key: dotted.key=TOML-literal (repeatable)");
-  add_unsigned_option(cmd, "--seed", args->seed,
-                      "seed index: the noise of campaign task `seed` and of `ttlsim run --seed`");
-  add_unsigned_option(cmd, "--campaign-seed", args->campaign_seed, "campaign seed");
+  add_scenario_options(cmd, *args,
+                       "scenario file (the keys of `ttlsim run`: duration, orbits, noise.*, params, ...); "
+                       "none: the defaults");
   cmd->add_option("--out", args->out, "output HDF5 file")->capture_default_str();
   cmd->callback([args] { run(*args); });
 }

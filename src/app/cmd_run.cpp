@@ -16,6 +16,7 @@
 #include "app/cli_checks.hpp"
 #include "app/commands.hpp"
 #include "app/output_provenance.hpp"
+#include "app/scenario_args.hpp"
 #include "campaign/single_task.hpp"
 #include "campaign/task_pipeline.hpp"
 #include "core/stopwatch.hpp"
@@ -28,11 +29,7 @@ namespace ttlsim::app {
 
 namespace {
 
-struct RunArgs {
-  std::string config;
-  std::vector<std::string> set;
-  std::uint64_t seed = 0;
-  std::uint64_t campaign_seed = 0;
+struct RunArgs : ScenarioArgs {
   std::string out;
   bool save_timeseries = false;
   bool json = false;
@@ -96,8 +93,7 @@ nlohmann::json to_json(const pipeline::TaskResult& r, const campaign::SingleTask
 void run(const RunArgs& a) {
   refuse_campaign_results(a.out, "--out");
   const pipeline::TaskPipeline& p = campaign::find_pipeline("lisa");
-  const pipeline::Scenario values = campaign::read_scenario_file(a.config, a.set, p);
-  const campaign::SingleTask task = campaign::single_task(p, values, a.campaign_seed, a.seed);
+  const campaign::SingleTask task = resolve_task(a);
   p.validate(task.sim.values, task.analysis.values);
   const pipeline::SimConfig sim_cfg = pipeline::sim_config(task.sim.values);
   pipeline::AnalysisRequest req;
@@ -148,14 +144,8 @@ void run(const RunArgs& a) {
 void register_run(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* cmd = app.add_subcommand("run", "One task end to end: closed loop, instrument, TDI, TTL fit");
-  cmd->add_option("--config", args->config,
-                  "scenario file (TOML of scenario keys; see `ttlsim campaign keys`)")
-      ->required()
-      ->check(readable_file);
-  cmd->add_option("--set", args->set,
-                  "override a key: dotted.key=TOML-literal, a bare word is a string (repeatable)");
-  add_unsigned_option(cmd, "--seed", args->seed, "seed index");
-  add_unsigned_option(cmd, "--campaign-seed", args->campaign_seed, "campaign seed");
+  add_scenario_options(cmd, *args, "scenario file (TOML of scenario keys; see `ttlsim campaign keys`)")
+      ->required();
   cmd->add_option("--out", args->out, "write the TaskResult (and spectra) to this HDF5 file");
   cmd->add_flag("--save-timeseries", args->save_timeseries, "add every 4 Hz series to --out");
   cmd->add_flag("--json", args->json, "print the result as one JSON object on one line on stdout");

@@ -17,6 +17,7 @@
 #include "app/cli_checks.hpp"
 #include "app/commands.hpp"
 #include "app/output_provenance.hpp"
+#include "app/scenario_args.hpp"
 #include "campaign/single_task.hpp"
 #include "campaign/task_pipeline.hpp"
 #include "closedloop/constellation.hpp"
@@ -31,17 +32,14 @@ namespace ttlsim::app {
 
 namespace {
 
-struct SimulateArgs {
-  std::string config;
-  std::vector<std::string> set;
-  std::uint64_t seed = 0;
-  std::uint64_t campaign_seed = 0;
+struct SimulateArgs : ScenarioArgs {
   std::string out = "sim.h5";
 };
 
 // Analysis keys a scenario sets explicitly: accepted (one scenario file serves every command) and
 // reported, since this command stops before the analysis.
-void report_unused(const pipeline::Scenario& values, const pipeline::TaskPipeline& p) {
+void report_unused(const ScenarioArgs& a, const pipeline::TaskPipeline& p) {
+  const pipeline::Scenario values = campaign::read_scenario_file(a.config, a.set, p);
   std::string unused;
   for (const auto& k : p.keys())
     if (k.axis == pipeline::Axis::analysis && values.contains(k.path))
@@ -51,11 +49,8 @@ void report_unused(const pipeline::Scenario& values, const pipeline::TaskPipelin
 
 void run(const SimulateArgs& a) {
   refuse_campaign_results(a.out, "--out");
-  const pipeline::TaskPipeline& p = campaign::find_pipeline("lisa");
-  const pipeline::Scenario values = campaign::read_scenario_file(a.config, a.set, p);
-  report_unused(values, p);
-  // The same resolution and noise key as `ttlsim run` and campaign task `seed` of this scenario.
-  const campaign::SingleTask task = campaign::single_task(p, values, a.campaign_seed, a.seed);
+  const campaign::SingleTask task = resolve_task(a);
+  report_unused(a, campaign::find_pipeline("lisa"));
   const pipeline::SimConfig sc = pipeline::sim_config(task.sim.values);
   const int navg = pipeline::analysis_config(task.analysis.values).spectra_navg;
   const closedloop::ConstellationConfig cfg =
@@ -108,14 +103,9 @@ void register_simulate(CLI::App& app) {
   auto args = std::make_shared<SimulateArgs>();
   CLI::App* cmd =
       app.add_subcommand("simulate", "Closed-loop simulation of the three spacecraft (SimProducts)");
-  cmd->add_option("--config", args->config,
-                  "scenario file (the keys of `ttlsim run` and a campaign's [base]; analysis keys are "
-                  "accepted and reported as unused); none: the defaults")
-      ->check(readable_file);
-  cmd->add_option("--set", args->set, "override a scenario key: dotted.key=TOML-literal (repeatable)");
-  add_unsigned_option(cmd, "--seed", args->seed,
-                      "seed index: the noise of campaign task `seed` and of `ttlsim run --seed`");
-  add_unsigned_option(cmd, "--campaign-seed", args->campaign_seed, "campaign seed");
+  add_scenario_options(cmd, *args,
+                       "scenario file (the keys of `ttlsim run` and a campaign's [base]; analysis keys are "
+                       "accepted and reported as unused); none: the defaults");
   cmd->add_option("--out", args->out, "output HDF5 file")->capture_default_str();
   cmd->callback([args] { run(*args); });
 }

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <system_error>
 
+#include "core/toml_canonical.hpp"
+
 namespace ttlsim::campaign {
 
 std::string format_number(double x) {
@@ -12,30 +14,11 @@ std::string format_number(double x) {
   return std::string(buf, r.ptr);
 }
 
-namespace {
-std::string quote(const std::string& s) {
-  std::string out = "\"";
-  for (unsigned char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += static_cast<char>(c);
-    } else if (c < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
-  return out + "\"";
-}
-}  // namespace
-
 std::string format_value(const pipeline::Value& v) {
   struct Visitor {
     std::string operator()(bool b) const { return b ? "true" : "false"; }
     std::string operator()(double x) const { return format_number(x); }
-    std::string operator()(const std::string& s) const { return quote(s); }
+    std::string operator()(const std::string& s) const { return json_quoted(s); }
     std::string operator()(const std::vector<double>& xs) const {
       std::string out = "[";
       for (std::size_t i = 0; i < xs.size(); ++i) {
@@ -48,7 +31,7 @@ std::string format_value(const pipeline::Value& v) {
       std::string out = "[";
       for (std::size_t i = 0; i < xs.size(); ++i) {
         if (i) out += ',';
-        out += quote(xs[i]);
+        out += json_quoted(xs[i]);
       }
       return out + "]";
     }

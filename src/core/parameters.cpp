@@ -13,6 +13,7 @@
 
 #include "core/data_roots.hpp"
 #include "core/error.hpp"
+#include "core/toml_canonical.hpp"
 
 namespace ttlsim {
 namespace {
@@ -136,15 +137,7 @@ std::string read_parameter_file(const std::filesystem::path& path) {
 }
 
 Parameters parse_parameters(const std::string& text, const std::string& file) {
-  toml::table root;
-  try {
-    root = toml::parse(text, file);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream s;
-    s << file << ": not a valid TOML file (line " << e.source().begin.line << ", column "
-      << e.source().begin.column << "): " << e.description();
-    throw InputError(s.str());
-  }
+  const toml::table root = parse_toml_document(text, file);
 
   // Top level: our sections, and [dfacs] which control/ parses itself.
   const std::set<std::string> top = {"spacecraft", "mosa", "test_mass", "noise", "dfacs"};

@@ -1,7 +1,5 @@
 #include "core/toml_canonical.hpp"
 
-#include <toml++/toml.h>
-
 #include <charconv>
 #include <cstdio>
 #include <map>
@@ -16,23 +14,6 @@ std::string number(double x) {
   char buf[64];
   const auto r = std::to_chars(buf, buf + sizeof buf, x);
   return std::string(buf, r.ptr);
-}
-
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (unsigned char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += static_cast<char>(c);
-    } else if (c < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
-  return out + "\"";
 }
 
 std::string value_text(const toml::node& n);
@@ -60,7 +41,7 @@ std::string value_text(const toml::node& n) {
   if (const auto* t = n.as_table()) return table_text(*t);
   if (n.is_boolean()) return *n.value<bool>() ? "true" : "false";
   if (n.is_number()) return number(*n.value<double>());
-  if (n.is_string()) return quoted(*n.value<std::string>());
+  if (n.is_string()) return json_quoted(*n.value<std::string>());
   std::ostringstream s;  // dates and times: TOML's own spelling
   n.visit([&s](const auto& v) { s << v; });
   return s.str();
@@ -88,16 +69,36 @@ std::map<std::string, std::string> lines_of(const std::string& text) {
 
 }  // namespace
 
-std::string canonical_toml(const std::string& text, const std::string& file) {
-  toml::table root;
+toml::table parse_toml_document(const std::string& text, const std::string& file) {
   try {
-    root = toml::parse(text, file);
+    return toml::parse(text, file);
   } catch (const toml::parse_error& e) {
     std::ostringstream s;
     s << file << ": not a valid TOML file (line " << e.source().begin.line << ", column "
       << e.source().begin.column << "): " << e.description();
     throw InputError(s.str());
   }
+}
+
+std::string json_quoted(const std::string& s) {
+  std::string out = "\"";
+  for (unsigned char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += static_cast<char>(c);
+    } else if (c < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out + "\"";
+}
+
+std::string canonical_toml(const std::string& text, const std::string& file) {
+  const toml::table root = parse_toml_document(text, file);
   std::map<std::string, std::string> leaves;
   flatten(root, "", leaves);
   std::string out;

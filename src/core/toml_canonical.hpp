@@ -4,9 +4,17 @@
 // floats alike) in the shortest form that reads back to the same double, strings JSON-quoted,
 // booleans true/false, arrays as [a,b] and tables inside arrays as {k=v,…}. Comments, layout, key order
 // and the spelling of a number (2000 vs 2000.0 vs 2e3) do not change it; any value does.
+#include <toml++/toml.h>
+
 #include <string>
 
 namespace ttlsim {
+
+// Parses TOML text; InputError "FILE: not a valid TOML file (line L, column C): …" otherwise.
+toml::table parse_toml_document(const std::string& text, const std::string& file);
+
+// s as a JSON string literal: quotes, backslashes and control characters escaped (\u00XX).
+std::string json_quoted(const std::string& s);
 
 // InputError naming `file`, line and column when text is not valid TOML.
 std::string canonical_toml(const std::string& text, const std::string& file);

@@ -115,10 +115,14 @@ TEST(CampaignSpec, ErrorsNameFileLineAndKey) {
             std::string::npos);
 }
 
+namespace {
+// The plan of the test header with these [base] lines.
+campaign::Plan plan_for(const std::string& base) {
+  return campaign::make_plan(parse_campaign_spec(std::string(header) + "[base]\n" + base, "spec.toml"));
+}
+}  // namespace
+
 TEST(CampaignPlan, NoiseKeyIgnoresAnalysisSettingsTaskKeyDoesNot) {
-  auto plan_for = [](const std::string& extra) {
-    return campaign::make_plan(parse_campaign_spec(std::string(header) + "[base]\n" + extra, "spec.toml"));
-  };
   const auto a = plan_for("ttl.level = 0.01\n");
   const auto b = plan_for("ttl.level = 0.02\n");
   const auto c = plan_for("ttl.level = 0.01\ndws_noise = 1e-10\n");
@@ -137,15 +141,12 @@ TEST(CampaignPlan, NoiseKeyIgnoresAnalysisSettingsTaskKeyDoesNot) {
 }
 
 TEST(CampaignPlan, TruthKeyDependsOnlyOnSeedsModeAndLevel) {
-  auto plan_for = [](const std::string& extra) {
-    return campaign::make_plan(
-        parse_campaign_spec(std::string(header) + "[base]\nttl.mode = \"random\"\n" + extra, "spec.toml"));
-  };
-  const auto a = plan_for("ttl.level = 0.01\n");
-  const auto estimators = plan_for("ttl.level = 0.01\nestimators = [\"ls\", \"tikhonov-fixed\"]\n");
-  const auto lambda = plan_for("ttl.level = 0.01\ntikhonov.lambda = 0.5\n");
-  const auto noise = plan_for("ttl.level = 0.01\ndws_noise = 1e-10\n");
-  const auto level = plan_for("ttl.level = 0.02\n");
+  const std::string random = "ttl.mode = \"random\"\n";
+  const auto a = plan_for(random + "ttl.level = 0.01\n");
+  const auto estimators = plan_for(random + "ttl.level = 0.01\nestimators = [\"ls\", \"tikhonov-fixed\"]\n");
+  const auto lambda = plan_for(random + "ttl.level = 0.01\ntikhonov.lambda = 0.5\n");
+  const auto noise = plan_for(random + "ttl.level = 0.01\ndws_noise = 1e-10\n");
+  const auto level = plan_for(random + "ttl.level = 0.02\n");
   for (std::size_t t = 0; t < a.tasks.size(); ++t) {
     EXPECT_EQ(a.tasks[t].truth_key, estimators.tasks[t].truth_key);
     EXPECT_EQ(a.tasks[t].truth_key, lambda.tasks[t].truth_key);
