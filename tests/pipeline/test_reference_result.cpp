@@ -12,8 +12,9 @@
 //
 // Regenerate (only when results change on purpose, in a commit of its own that says why), from the
 // source tree, with TTLSIM_WRITE_REFERENCE=tests/golden/pipeline/reference_task.txt and
-// TTLSIM_SOURCE_DIR=$PWD set, by running build/tests/pipeline/test_pipeline --gtest_filter='ReferenceResult.*'; then
-// add the printed `result_version digest` line to result_versions.txt.
+// TTLSIM_SOURCE_DIR=$PWD set, by running build/tests/pipeline/test_pipeline
+// --gtest_filter='ReferenceResult.*'; then add the printed `result_version digest` line to
+// result_versions.txt.
 #include <gtest/gtest.h>
 
 #include <cmath>
