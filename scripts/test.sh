@@ -9,6 +9,7 @@
 #   date        change                                          build  tests  asan build  asan tests   all
 #   2026-12-13  one test executable per test file                  10.0    4.4        14.4         3.2  32.2
 #   2026-12-19  one unity-built test executable per test folder    7.9*   4.4       12.7*         3.2  28.2*
+#   2026-12-19  the same, measured (quiet machine, 104 + 74 tests)     -      -           -           -    22.9
 #   TTLSIM_SKIP_SANITIZE=1  skip the sanitizer pass      TTLSIM_JOBS=N  parallel build jobs
 set -euo pipefail
 cd "$(dirname "$0")/.."
