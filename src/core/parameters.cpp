@@ -5,7 +5,6 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <set>
 #include <sstream>
 #include <string>
@@ -13,6 +12,7 @@
 
 #include "core/data_roots.hpp"
 #include "core/error.hpp"
+#include "core/read_file.hpp"
 #include "core/toml_canonical.hpp"
 
 namespace ttlsim {
@@ -129,11 +129,7 @@ Parameters load_parameters(const std::filesystem::path& path) {
 std::string read_parameter_file(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path))
     throw InputError(path.string() + ": parameter file not found (or not a regular file)");
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in) throw InputError(path.string() + ": parameter file cannot be read");
-  return text.str();
+  return read_file_bytes(path, "parameter file");
 }
 
 Parameters parse_parameters(const std::string& text, const std::string& file) {

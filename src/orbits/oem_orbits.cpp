@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <limits>
 #include <sstream>
 
 #include "core/constants.hpp"
 #include "core/error.hpp"
+#include "core/read_file.hpp"
 
 namespace ttlsim::orbits {
 namespace {
@@ -87,13 +87,7 @@ OemEphemeris read_oem(const std::string& path, const std::string& reference_epoc
   return parse_oem(read_oem_text(path), path, reference_epoch);
 }
 
-std::string read_oem_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("OEM file not found or unreadable: '" + path + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+std::string read_oem_text(const std::string& path) { return read_file_bytes(path, "OEM file"); }
 
 OemEphemeris parse_oem(const std::string& text, const std::string& path, const std::string& reference_epoch) {
   std::istringstream in(text);

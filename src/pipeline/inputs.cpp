@@ -2,11 +2,10 @@
 
 #include <charconv>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 
 #include "core/data_roots.hpp"
 #include "core/error.hpp"
+#include "core/read_file.hpp"
 #include "core/toml_canonical.hpp"
 #include "io/hdf5_file.hpp"
 #include "orbits/lisa_orbits_file.hpp"
@@ -48,14 +47,6 @@ void require_files(const SimConfig& cfg, std::size_t n) {
                      std::to_string(cfg.orbits_files.size()) + " file(s); allowed: " +
                      (n == 0 ? std::string("none (the files belong to orbits = \"oem\" or \"lisa-orbits\")")
                              : std::to_string(n)));
-}
-
-std::string read_file_bytes(const std::string& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(what + " not found or unreadable: '" + path + "' (key 'orbits_files')");
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return bytes.str();
 }
 
 }  // namespace
@@ -114,7 +105,7 @@ ResolvedInputs resolve_inputs(const SimConfig& cfg) {
   const orbits::OrbitsConfig o = orbits_config(cfg);
   in.identity["orbits"] = orbit_model(o);
   if (o.kind == "lisa-orbits-file") {
-    std::string bytes = read_file_bytes(o.path, "LISA Orbits file");
+    std::string bytes = read_file_bytes(o.path, "LISA Orbits file (key 'orbits_files')");
     orbits::LisaOrbitsFile(io::File::open_image(bytes, o.path), o.epoch);
     in.identity["orbits.file"] = bytes;
     in.content["orbits.file"] = std::move(bytes);
